@@ -390,12 +390,33 @@ typedef struct mr_ray_state {
 } mr_ray_state;
 #endif
 
+#if MR_CFG_STATE_SNAPSHOT && !defined(MR_SNAPSHOT_BYTES)
+/* GL's initial state (mr_config.h): the scalars and materials, one level
+ * of each matrix stack, two distinct lights (light 0 differs from the
+ * others, equal to each other) */
+#define MR_SNAPSHOT_BYTES                                                     \
+    (offsetof(mr_state, light) - offsetof(mr_state, mv_top) + sizeof(mr_state) - \
+     offsetof(mr_state, material) + sizeof(mr_mat4) + sizeof(mr_xmat4) +         \
+     (MR_MAX_LIGHTS > 1 ? 2u : 1u) * sizeof(mr_light_state))
+#endif
+
 struct mr_ctx {
     mr_state st;
-#if MR_CFG_STATE_SNAPSHOT
-    mr_state saved;
-#endif
     mr_target tgt;
+#if MR_CFG_STATE_SNAPSHOT
+    /** The GL state of the frame start (mr_frame.c), restored before each
+     * geometry pass, compact: only the live matrix stack levels, a light
+     * equal to the one before it as a bit of snap_lights. Its first
+     * MR_SNAPSHOT_BYTES are here, the rest (snap_spill bytes, a multiple
+     * of 4) at the top of the bin for the frame. */
+    uint32_t snap[MR_SNAPSHOT_BYTES / 4];
+    uint16_t snap_spill;
+    uint8_t snap_lights;         /**< bit i: light i stored, else = light i-1 */
+    uint8_t snap_ok;             /**< the whole snapshot is stored */
+#endif
+    uint32_t bin_bytes;          /**< bin bytes of a pass: tgt.bin_bytes - snap_spill */
+    mr_q16_t frame_clear[3];     /**< clear colour of the frame start */
+    uint32_t frame_enables;      /**< enables of the frame start */
     /** derived from the state */
     mr_clipmat mvp;         /**< projection * modelview, for mr_matrix_clip */
     mr_q16_t nmat[9];       /**< inverse transpose of the modelview 3x3, Q16 */
@@ -430,6 +451,18 @@ struct mr_ctx {
         int16_t row0, row1;
         uint32_t flags;
     } grp[MR_BIN_GROUPS];
+    /** The pass's groups by first row (grp_order) and, as the bands go
+     * down, those started and not yet finished, in bin order (grp_live):
+     * a band visits only groups that touch its rows. */
+    uint8_t grp_order[MR_BIN_GROUPS], grp_live[MR_BIN_GROUPS];
+    uint8_t grp_next, grp_nlive;
+    int16_t grp_row;             /**< row_hi of the last band of the pass */
+    uint8_t *prim_rows;          /**< the pass's per-primitive rows, or NULL */
+    uint16_t *prim_order, *prim_live, *row_start; /**< mr_frame.c, or NULL */
+    uint16_t live_n, live_v;     /**< prim_live entries; first row byte not started */
+    void *tc_mem;                /**< the pass's triangle setup cache */
+    uint32_t tc_n;               /**< its entries */
+    uint8_t clear_rgb[3];        /**< frame_clear as 8-bit RGB */
 #if MR_CFG_RAYCAST
     mr_ray_state ray;            /**< mr_ray.c; reset at each pass start */
 #endif

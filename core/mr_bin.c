@@ -11,8 +11,15 @@
 
 void mr_bin_reset(mr_ctx *ctx)
 {
-    uint32_t max_v = ctx->tgt.bin_bytes / MR_BIN_VERT_BYTES;
-    uint32_t max_p = ctx->tgt.bin_bytes / MR_BIN_PRIM_BYTES;
+    /* the pass's bytes: all of the bin, or below the part of the state
+     * snapshot kept at its top (mr_frame.c; whole words) */
+    ctx->bin_bytes = ctx->tgt.bin_bytes;
+#if MR_CFG_STATE_SNAPSHOT
+    if (ctx->snap_spill)
+        ctx->bin_bytes = (ctx->tgt.bin_bytes & ~3u) - ctx->snap_spill;
+#endif
+    uint32_t max_v = ctx->bin_bytes / MR_BIN_VERT_BYTES;
+    uint32_t max_p = ctx->bin_bytes / MR_BIN_PRIM_BYTES;
     ctx->bin_vcap = (uint16_t)(max_v > MR_BIN_MAX_VERTS ? MR_BIN_MAX_VERTS : max_v);
     ctx->bin_pcap = (uint16_t)(max_p > 0xFFFEu ? 0xFFFEu : max_p);
     ctx->bin_vn = 0;
@@ -24,7 +31,7 @@ void mr_bin_reset(mr_ctx *ctx)
 static int bin_fits(const mr_ctx *ctx, uint32_t vn, uint32_t pn)
 {
     return vn <= ctx->bin_vcap && pn <= ctx->bin_pcap &&
-           vn * MR_BIN_VERT_BYTES + pn * MR_BIN_PRIM_BYTES <= ctx->tgt.bin_bytes;
+           vn * MR_BIN_VERT_BYTES + pn * MR_BIN_PRIM_BYTES <= ctx->bin_bytes;
 }
 
 uint16_t mr_bin_alloc_verts(mr_ctx *ctx, unsigned n)
@@ -47,7 +54,7 @@ mr_bvert *mr_bin_vert(mr_ctx *ctx, uint16_t i)
 
 static mr_bprim *prim_slot(const mr_ctx *ctx, uint16_t i)
 {
-    uint8_t *end = (uint8_t *)ctx->tgt.bin + ctx->tgt.bin_bytes;
+    uint8_t *end = (uint8_t *)ctx->tgt.bin + ctx->bin_bytes;
     return (mr_bprim *)(void *)(end - ((uint32_t)i + 1u) * MR_BIN_PRIM_BYTES);
 }
 

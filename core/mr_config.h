@@ -71,11 +71,24 @@
 
 /** Snapshot of the GL state taken at frame start and restored before every
  * geometry pass (a pass re-runs the draw callback when the bin is too small).
- * 0 saves about 2 KB of context; the draw callback must then set all the
- * state it relies on itself. */
+ * 0 saves MR_SNAPSHOT_BYTES (below) of context and the bin bytes it may
+ * borrow; the draw callback must then set all the state it relies on
+ * itself. */
 #ifndef MR_CFG_STATE_SNAPSHOT
 #define MR_CFG_STATE_SNAPSHOT 1
 #endif
+
+/** Context bytes for the snapshot (MR_CFG_STATE_SNAPSHOT, a multiple of
+ * 4). The snapshot holds the state's scalars and materials (272 bytes
+ * with the default options), the matrix stack levels in use at the frame
+ * start (64 bytes per modelview level, 80 per projection level) and the
+ * lights (216 bytes each, but a light equal to the one before it is one
+ * bit). The default (microraster.h) is the size of GL's initial state,
+ * 848 bytes: one level of each stack, two distinct lights. What does not
+ * fit is kept at the top of the bin for the frame (the passes have that
+ * much less bin); if the bin cannot spare it, leaving MR_BIN_MIN_BYTES, a
+ * frame that needs a second geometry pass reports MR_E_BIN_TOO_SMALL. */
+/* #define MR_SNAPSHOT_BYTES */
 
 /** Vertices kept for immediate mode assembly (begin/end). Fixed: fans and
  * loops keep their first vertex, strips the last two. */

@@ -8,6 +8,7 @@
  * so every pixel row always sees all of its primitives: the image does not
  * depend on the bin capacity or on the band height.
  */
+#include <stddef.h>
 #include "mr_internal.h"
 
 const char *mr_strerror(int err)
@@ -174,9 +175,34 @@ static void prim_rows(mr_ctx *ctx, const mr_bprim *p, int *r0, int *r1)
     *r1 = (hi - 8) >> 4;
 }
 
+/* The per-primitive rows (tcache_of) are bytes: rows relative to the
+ * pass start, shifted right by rows_shift() so that the pass's last row
+ * is <= 255. A primitive's pair [lo, hi] holds (r - pass_y0) >> shift of
+ * every pass row r it touches (floors and clamps to 0..255 keep that), so
+ * a band whose rows give [blo, bhi] the same way and hi < blo or lo > bhi
+ * has none of them. With passes of up to 256 rows (shift 0) the pairs are
+ * the exact rows clamped to the pass. */
+static int rows_shift(const mr_ctx *ctx)
+{
+    int s = 0;
+    while (((ctx->pass_y1 - ctx->pass_y0 - 1) >> s) > 255)
+        s++;
+    return s;
+}
+
+static uint8_t row_byte(int r, int y0, int sh)
+{
+    int d = r - y0;
+    if (d < 0)
+        return 0;
+    d >>= sh;
+    return (uint8_t)(d > 255 ? 255 : d);
+}
+
 /* Splits the pass's primitives into at most MR_BIN_GROUPS runs and
- * records the rows each run touches and the flags it starts with. */
-static void index_groups(mr_ctx *ctx, int16_t *rows)
+ * records the rows each run touches and the flags it starts with (and
+ * each primitive's rows in `rows`, when not NULL). */
+static void index_groups(mr_ctx *ctx, uint8_t *rows)
 {
     uint16_t n = ctx->bin_pn;
     uint16_t g = (uint16_t)((n + MR_BIN_GROUPS - 1u) / MR_BIN_GROUPS);
@@ -184,6 +210,7 @@ static void index_groups(mr_ctx *ctx, int16_t *rows)
         g = 1;
     ctx->grp_size = g;
     ctx->grp_count = (uint16_t)((n + g - 1u) / g);
+    int y0 = ctx->pass_y0, sh = rows_shift(ctx);
     uint32_t flags = 0;
     for (uint16_t k = 0; k < ctx->grp_count; k++) {
         int lo = 32767, hi = -32768;
@@ -194,16 +221,16 @@ static void index_groups(mr_ctx *ctx, int16_t *rows)
             if ((unsigned)(p->v[0] >> MR_BK_SHIFT) == MR_BK_STATE) {
                 flags = (uint32_t)p->v[1] | ((uint32_t)p->v[2] << 16);
                 if (rows) { /* never skipped */
-                    rows[2u * i] = -32768;
-                    rows[2u * i + 1u] = 32767;
+                    rows[2u * i] = 0;
+                    rows[2u * i + 1u] = 255;
                 }
                 continue;
             }
             int r0, r1;
             prim_rows(ctx, p, &r0, &r1);
             if (rows) {
-                rows[2u * i] = (int16_t)(r0 < -32768 ? -32768 : r0 > 32767 ? 32767 : r0);
-                rows[2u * i + 1u] = (int16_t)(r1 < -32768 ? -32768 : r1 > 32767 ? 32767 : r1);
+                rows[2u * i] = row_byte(r0, y0, sh);
+                rows[2u * i + 1u] = row_byte(r1, y0, sh);
             }
             if (r0 < lo) lo = r0;
             if (r1 > hi) hi = r1;
@@ -222,17 +249,18 @@ static void index_groups(mr_ctx *ctx, int16_t *rows)
 #ifndef MR_TCACHE_MAX
 #define MR_TCACHE_MAX 64u
 #endif
-static void tcache_of(mr_ctx *ctx, mr_tcache *tc, int16_t **rows)
+typedef char mr_grp_ids_fit[MR_BIN_GROUPS <= 255 ? 1 : -1]; /* grp_order, grp_live: uint8_t */
+static void tcache_of(mr_ctx *ctx, mr_tcache *tc, uint8_t **rows)
 {
     uintptr_t lo = (uintptr_t)ctx->tgt.bin + (uint32_t)ctx->bin_vn * MR_BIN_VERT_BYTES;
-    uintptr_t hi = (uintptr_t)ctx->tgt.bin + ctx->tgt.bin_bytes -
+    uintptr_t hi = (uintptr_t)ctx->tgt.bin + ctx->bin_bytes -
                    (uint32_t)ctx->bin_pn * MR_BIN_PRIM_BYTES;
     lo = (lo + 7u) & ~(uintptr_t)7u;
-    /* first the rows of each primitive (2 x int16), when they fit */
-    uint32_t rb = ((uint32_t)ctx->bin_pn * 4u + 7u) & ~7u;
+    /* first the rows of each primitive (2 bytes, index_groups), when they fit */
+    uint32_t rb = ((uint32_t)ctx->bin_pn * 2u + 7u) & ~7u;
     *rows = NULL;
     if (hi > lo && hi - lo >= rb) {
-        *rows = (int16_t *)(void *)lo;
+        *rows = (uint8_t *)lo;
         lo += rb;
     }
     uint32_t eb = mr_raster_tcache_entry_bytes();
@@ -244,6 +272,187 @@ static void tcache_of(mr_ctx *ctx, mr_tcache *tc, int16_t **rows)
         n &= n - 1u;
     tc->n = n;
     tc->stored = 0;
+    /* then, with the rows, the primitive lists (sort_by_rows) */
+    lo += n * eb;
+    uint32_t pb = ((uint32_t)ctx->bin_pn * 2u + 7u) & ~7u;
+    ctx->prim_order = NULL;
+    if (*rows && ctx->bin_pn > 0 && hi > lo && hi - lo >= 2u * pb + 257u * 2u) {
+        ctx->prim_order = (uint16_t *)(void *)lo;
+        ctx->prim_live = (uint16_t *)(void *)(lo + pb);
+        ctx->row_start = (uint16_t *)(void *)(lo + 2u * pb);
+    }
+}
+
+/* The primitive lists of a pass (when tcache_of found room): prim_order
+ * holds the primitive indices sorted by first row byte (stable: in bin
+ * order within a row byte), primitive i of first row byte v at
+ * prim_order[row_start[v] .. row_start[v + 1]). As the bands go down,
+ * prim_live holds, in bin order, the primitives started (first row byte
+ * <= the band's last) and not finished (last row byte >= a band's first):
+ * exactly those whose row bytes meet the band. State records (row bytes
+ * 0 and 255) start with the first band and never finish, so walking
+ * prim_live meets them in bin order and sets the flags of the
+ * primitives after them as the bin does. */
+static void sort_by_rows(mr_ctx *ctx, const uint8_t *rows)
+{
+    uint16_t *st = ctx->row_start, *o = ctx->prim_order;
+    uint16_t n = ctx->bin_pn;
+    for (int v = 0; v <= 256; v++)
+        st[v] = 0;
+    for (uint16_t i = 0; i < n; i++)
+        st[rows[2u * i] + 1u]++;
+    for (int v = 0; v < 256; v++)
+        st[v + 1] = (uint16_t)(st[v + 1] + st[v]); /* <= n <= 0xFFFE */
+    /* fill: st[v] is the next free slot of row byte v, and ends as the
+     * start of v + 1; shift back after */
+    for (uint16_t i = 0; i < n; i++)
+        o[st[rows[2u * i]]++] = i;
+    for (int v = 256; v > 0; v--)
+        st[v] = st[v - 1];
+    st[0] = 0;
+    ctx->live_n = 0;
+    ctx->live_v = 0; /* row bytes < live_v are started */
+}
+
+#if MR_CFG_STATE_SNAPSHOT
+/* The snapshot (microraster.h, mr_ctx.snap) is a byte stream: position
+ * pos < MR_SNAPSHOT_BYTES is ctx->snap, the rest the snap_spill bytes at
+ * bin + ctx->bin_bytes. Pieces, in order: the scalars of mr_state from
+ * mv_top up to the lights, everything from the materials to the end,
+ * modelview levels 0..mv_top, projection levels 0..proj_top, then each
+ * light whose bit in snap_lights is set. Levels above the tops are not
+ * kept: a push writes a level before it is read, so they are dead. */
+/* the two scalar pieces always fit in the context part, which is whole
+ * words (mr_ctx.snap) */
+typedef char mr_snap_head_fits[(offsetof(mr_state, light) - offsetof(mr_state, mv_top) +
+                                sizeof(mr_state) - offsetof(mr_state, material)) <=
+                                       MR_SNAPSHOT_BYTES && MR_SNAPSHOT_BYTES % 4u == 0 ? 1 : -1];
+typedef char mr_snap_words[(offsetof(mr_state, mv_top) % 4u == 0 &&
+                            offsetof(mr_state, light) % 4u == 0 &&
+                            offsetof(mr_state, material) % 4u == 0 &&
+                            sizeof(mr_state) % 4u == 0 && sizeof(mr_mat4) % 4u == 0 &&
+                            sizeof(mr_xmat4) % 4u == 0 &&
+                            sizeof(mr_light_state) % 4u == 0) ? 1 : -1];
+/* a word that may alias the state's fields (as mr_raster.c's mr_word) */
+typedef uint32_t __attribute__((may_alias)) mr_snapw;
+#define SNAP_SIZE 0
+#define SNAP_STORE 1
+#define SNAP_LOAD 2
+
+/* Stores (SNAP_STORE) or loads (SNAP_LOAD) the n bytes at p at stream
+ * position pos; returns pos + n. A piece that is not entirely in the
+ * stored part is not loaded (nor stored). */
+static uint32_t snap_piece(mr_ctx *ctx, uint32_t pos, void *p, uint32_t n, int mode)
+{
+    uint32_t cap = MR_SNAPSHOT_BYTES + ctx->snap_spill;
+    if (mode == SNAP_SIZE || pos + n > cap)
+        return pos + n;
+    uint8_t *b = (uint8_t *)p;
+    uint8_t *spill = (uint8_t *)ctx->tgt.bin + ctx->bin_bytes;
+    for (uint32_t q = pos; q < pos + n;) {
+        uint8_t *s;
+        uint32_t k;
+        if (q < MR_SNAPSHOT_BYTES) {
+            s = (uint8_t *)ctx->snap + q;
+            k = MR_SNAPSHOT_BYTES - q;
+        } else {
+            s = spill + (q - MR_SNAPSHOT_BYTES);
+            k = cap - q;
+        }
+        if (k > pos + n - q)
+            k = pos + n - q;
+        /* word copies (no libc in the core): positions, lengths and
+         * both sides are whole, aligned words (mr_snap_words) */
+        mr_snapw *sw = (mr_snapw *)(void *)s, *bw = (mr_snapw *)(void *)b;
+        if (mode == SNAP_STORE)
+            for (uint32_t j = 0; j < k / 4u; j++)
+                sw[j] = bw[j];
+        else
+            for (uint32_t j = 0; j < k / 4u; j++)
+                bw[j] = sw[j];
+        b += k;
+        q += k;
+    }
+    return pos + n;
+}
+
+/* a and b (4-byte aligned, n a multiple of 4) hold the same bytes */
+static int same_words(const void *a, const void *b, uint32_t n)
+{
+    const uint32_t *x = (const uint32_t *)a, *y = (const uint32_t *)b;
+    for (uint32_t i = 0; i < n / 4u; i++)
+        if (x[i] != y[i])
+            return 0;
+    return 1;
+}
+
+/* Walks the snapshot's pieces (above); returns the stream length. */
+static uint32_t snap_walk(mr_ctx *ctx, int mode)
+{
+    mr_state *st = &ctx->st;
+    uint8_t *base = (uint8_t *)st;
+    uint32_t pos = 0;
+    pos = snap_piece(ctx, pos, base + offsetof(mr_state, mv_top),
+                     (uint32_t)(offsetof(mr_state, light) - offsetof(mr_state, mv_top)), mode);
+    pos = snap_piece(ctx, pos, base + offsetof(mr_state, material),
+                     (uint32_t)(sizeof(mr_state) - offsetof(mr_state, material)), mode);
+    /* the tops were loaded by the first piece */
+    pos = snap_piece(ctx, pos, st->modelview,
+                     (uint32_t)(st->mv_top + 1u) * (uint32_t)sizeof(mr_mat4), mode);
+    pos = snap_piece(ctx, pos, st->projection,
+                     (uint32_t)(st->proj_top + 1u) * (uint32_t)sizeof(mr_xmat4), mode);
+    if (mode != SNAP_LOAD) {
+        uint8_t mask = 1;
+        for (int i = 1; i < MR_MAX_LIGHTS; i++)
+            if (!same_words(&st->light[i], &st->light[i - 1], sizeof(mr_light_state)))
+                mask = (uint8_t)(mask | (1u << i));
+        ctx->snap_lights = mask;
+    }
+    for (int i = 0; i < MR_MAX_LIGHTS; i++) {
+        if (ctx->snap_lights & (1u << i))
+            pos = snap_piece(ctx, pos, &st->light[i], (uint32_t)sizeof(mr_light_state), mode);
+        else if (mode == SNAP_LOAD)
+            st->light[i] = st->light[i - 1]; /* bit 0 is always set */
+    }
+    return pos;
+}
+
+/* Takes the snapshot of ctx->st at the frame start: its first
+ * MR_SNAPSHOT_BYTES in the context, the rest at the top of the bin when
+ * the bin keeps MR_BIN_MIN_BYTES for the passes (else that part is lost:
+ * a second pass then reports MR_E_BIN_TOO_SMALL). */
+static void snap_take(mr_ctx *ctx)
+{
+    ctx->snap_spill = 0;
+    uint32_t len = snap_walk(ctx, SNAP_SIZE);
+    ctx->snap_ok = 1;
+    if (len > MR_SNAPSHOT_BYTES) {
+        uint32_t spill = (len - MR_SNAPSHOT_BYTES + 3u) & ~3u; /* whole words */
+        if ((ctx->tgt.bin_bytes & ~3u) >= spill + MR_BIN_MIN_BYTES)
+            ctx->snap_spill = (uint16_t)spill; /* < sizeof(mr_state) */
+        else
+            ctx->snap_ok = 0;
+    }
+    mr_bin_reset(ctx); /* ctx->bin_bytes: the spill starts there */
+    snap_walk(ctx, SNAP_STORE);
+}
+#endif
+
+/* Sorts the pass's groups by first row (stable: insertion) into
+ * grp_order and forgets the live groups. */
+static void order_groups(mr_ctx *ctx)
+{
+    uint8_t *o = ctx->grp_order;
+    for (uint16_t k = 0; k < ctx->grp_count; k++) {
+        int r = ctx->grp[k].row0;
+        uint16_t j = k;
+        for (; j > 0 && ctx->grp[o[j - 1u]].row0 > r; j--)
+            o[j] = o[j - 1u];
+        o[j] = (uint8_t)k;
+    }
+    ctx->grp_next = 0;
+    ctx->grp_nlive = 0;
+    ctx->grp_row = -32768;
 }
 
 /* Bins the rows [y0, y1) by running the draw callback once. Returns 1 when
@@ -251,7 +460,9 @@ static void tcache_of(mr_ctx *ctx, mr_tcache *tc, int16_t **rows)
 static int run_pass(mr_ctx *ctx, int y0, int y1)
 {
 #if MR_CFG_STATE_SNAPSHOT
-    ctx->st = ctx->saved;
+    if (ctx->stats.passes > 0 && !ctx->snap_ok && ctx->frame_status == MR_OK)
+        ctx->frame_status = MR_E_BIN_TOO_SMALL; /* part of the state is lost */
+    snap_walk(ctx, SNAP_LOAD);
     ctx->derived_dirty = MR_DIRTY_MVP | MR_DIRTY_NMAT;
 #endif
     ctx->pass_y0 = (int16_t)y0;
@@ -268,10 +479,22 @@ static int run_pass(mr_ctx *ctx, int y0, int y1)
         ctx->in_begin = 0;
     }
     mr_tcache tc;
-    int16_t *rows;
+    uint8_t *rows;
     tcache_of(ctx, &tc, &rows);
     index_groups(ctx, rows);
     mr_raster_tcache_reset(&tc);
+    ctx->prim_rows = rows;
+    ctx->tc_mem = tc.mem;
+    ctx->tc_n = tc.n;
+    order_groups(ctx);
+    /* The lists pay when the pass has many bands that each start at most
+     * one row byte (1-row bands, measured): a band that starts several
+     * scans all the primitives, more than the groups cost. */
+    if (ctx->prim_order && ((int)ctx->tgt.band_rows > (1 << rows_shift(ctx)) ||
+                            (int)ctx->tgt.band_rows * 4 > y1 - y0))
+        ctx->prim_order = NULL;
+    if (ctx->prim_order)
+        sort_by_rows(ctx, rows);
     uint32_t used = (uint32_t)ctx->bin_vn * MR_BIN_VERT_BYTES +
                     (uint32_t)ctx->bin_pn * MR_BIN_PRIM_BYTES;
     if (used > ctx->stats.bin_high_bytes)
@@ -298,69 +521,151 @@ static void ensure_pass(mr_ctx *ctx, int y)
     }
 }
 
-static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
+/* Draws primitive i of the pass into rb's rows (state records set
+ * rb->flags). has_rows: the caller checked the primitive's row bytes. */
+static inline void draw_prim(mr_ctx *ctx, mr_rband *rb, mr_tcache *tc, uint16_t i,
+                             mr_bvert *bv, const uint8_t *bend, int has_rows)
 {
-    mr_rband rb = *rb0;
-    uint16_t n = ctx->bin_pn;
-    mr_tcache tc;
-    int16_t *rows;
-    tcache_of(ctx, &tc, &rows);
-    /* the bin's layout (mr_bin.c), read directly in this loop: vertex i
-     * at bin + i, primitive record i at end - (i + 1) * MR_BIN_PRIM_BYTES */
-    mr_bvert *const bv = (mr_bvert *)ctx->tgt.bin;
-    const uint8_t *const bend = (const uint8_t *)ctx->tgt.bin + ctx->tgt.bin_bytes;
-    uint16_t g = ctx->grp_size;
-    for (uint16_t k = 0; k < ctx->grp_count; k++) {
-      if (ctx->grp[k].row1 < rb.row_lo || ctx->grp[k].row0 >= rb.row_hi)
-          continue; /* no primitive of the group touches these rows */
-      /* state before the group: the flags of the band start, or of the
-       * last state record of an earlier group */
-      if (k > 0)
-          rb.flags = ctx->grp[k].flags;
-      uint16_t i1 = (uint16_t)((k + 1u) * g > n ? n : (k + 1u) * g);
-      for (uint16_t i = (uint16_t)(k * g); i < i1; i++) {
-        if (rows && (rows[2u * i + 1u] < rb.row_lo || rows[2u * i] >= rb.row_hi))
-            continue; /* a primitive none of whose rows is in the band */
-        const mr_bprim *p =
-            (const mr_bprim *)(const void *)(bend - ((uint32_t)i + 1u) * MR_BIN_PRIM_BYTES);
-        unsigned kind = (unsigned)(p->v[0] >> MR_BK_SHIFT);
-        uint16_t i0 = (uint16_t)(p->v[0] & MR_BV_MASK);
-        switch (kind) {
-        case MR_BK_STATE:
-            rb.flags = (uint32_t)p->v[1] | ((uint32_t)p->v[2] << 16);
-            break;
-        case MR_BK_TRI: {
+    /* the bin's layout (mr_bin.c), read directly: vertex i at bin + i,
+     * primitive record i at end - (i + 1) * MR_BIN_PRIM_BYTES */
+    const mr_bprim *p =
+        (const mr_bprim *)(const void *)(bend - ((uint32_t)i + 1u) * MR_BIN_PRIM_BYTES);
+    unsigned kind = (unsigned)(p->v[0] >> MR_BK_SHIFT);
+    if (kind == MR_BK_TRI) {
 #if MR_CFG_PHONG
-            if (rb.flags & MR_RF_PHONG) { /* mr_phong.c: per-fragment lighting */
-                mr_phong_tri(ctx, &rb, bv + i0, bv + p->v[1], bv + p->v[2]);
-                break;
-            }
+        if (rb->flags & MR_RF_PHONG) { /* mr_phong.c: per-fragment lighting */
+            mr_phong_tri(ctx, rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2]);
+            return;
+        }
 #endif
-            if (rows) { /* rows checked above; vertices read on a cache miss */
-                mr_raster_tri_cached(&rb, &tc, i, bv, p);
-                break;
-            }
-            const mr_bvert *va = bv + i0, *vb = bv + p->v[1], *vc = bv + p->v[2];
+        if (!has_rows) {
+            const mr_bvert *va = bv + (p->v[0] & MR_BV_MASK), *vb = bv + p->v[1],
+                           *vc = bv + p->v[2];
             int lo = va->y_q4, hi = va->y_q4;
             if (vb->y_q4 < lo) lo = vb->y_q4;
             if (vc->y_q4 < lo) lo = vc->y_q4;
             if (vb->y_q4 > hi) hi = vb->y_q4;
             if (vc->y_q4 > hi) hi = vc->y_q4;
             /* rows as mr_raster_tri: none of them in the band, nothing to do */
-            if (((hi - 8) >> 4) < rb.row_lo || ((lo - 8 + 15) >> 4) >= rb.row_hi)
-                break;
-            mr_raster_tri_cached(&rb, &tc, i, bv, p);
-            break;
+            if (((hi - 8) >> 4) < rb->row_lo || ((lo - 8 + 15) >> 4) >= rb->row_hi)
+                return;
         }
-        case MR_BK_LINE:
-            mr_line_draw(&rb, ctx, p);
-            break;
-        default:
-            mr_line_point(&rb, bv + i0);
-            break;
-        }
-      }
+        /* with rows: checked by the caller; vertices read on a cache miss */
+        mr_raster_tri_cached(rb, tc, i, bv, p);
+    } else if (kind == MR_BK_STATE) {
+        rb->flags = (uint32_t)p->v[1] | ((uint32_t)p->v[2] << 16);
+    } else if (kind == MR_BK_LINE) {
+        mr_line_draw(rb, ctx, p);
+    } else {
+        mr_line_point(rb, bv + (p->v[0] & MR_BV_MASK));
     }
+}
+
+/* Merges the (ascending) indices b[0..bn) into the ascending live list
+ * L[0..ln) (room for ln + bn), from the back. */
+static void live_merge(uint16_t *L, unsigned ln, const uint16_t *b, unsigned bn)
+{
+    if (ln == 0 || L[ln - 1u] < b[0]) { /* the usual case: all after */
+        for (unsigned j = 0; j < bn; j++)
+            L[ln + j] = b[j];
+        return;
+    }
+    unsigned i = ln, j = bn, k = ln + bn;
+    while (j > 0) {
+        if (i > 0 && L[i - 1u] > b[j - 1u])
+            L[--k] = L[--i];
+        else
+            L[--k] = b[--j];
+    }
+}
+
+static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
+{
+    mr_rband rb = *rb0;
+    uint16_t n = ctx->bin_pn;
+    mr_tcache tc;
+    tc.mem = ctx->tc_mem; /* the pass's layout (tcache_of) */
+    tc.n = ctx->tc_n;
+    tc.stored = 0;
+    const uint8_t *const rows = ctx->prim_rows;
+    mr_bvert *const bv = (mr_bvert *)ctx->tgt.bin;
+    const uint8_t *const bend = (const uint8_t *)ctx->tgt.bin + ctx->bin_bytes;
+    uint16_t g = ctx->grp_size;
+    /* the band's rows as the per-primitive row bytes (index_groups) */
+    int sh = rows_shift(ctx);
+    unsigned blo = (unsigned)(rb.row_lo - ctx->pass_y0) >> sh;
+    unsigned bhi = (unsigned)(rb.row_hi - 1 - ctx->pass_y0) >> sh;
+    /* The bands of a pass go down (row_lo >= the last row_hi), so a group
+     * or a primitive is started once and finished once; otherwise they
+     * are started again. */
+    int restart = rb.row_lo < ctx->grp_row;
+    ctx->grp_row = rb.row_hi;
+    if (ctx->prim_order) { /* the primitive lists (sort_by_rows) */
+        uint16_t *L = ctx->prim_live;
+        const uint16_t *st = ctx->row_start;
+        unsigned ln = restart ? 0u : ctx->live_n;
+        unsigned v = restart ? 0u : ctx->live_v;
+        if (v == bhi) { /* one row byte starts: merge its primitives */
+            unsigned bn = (unsigned)st[v + 1u] - st[v];
+            if (bn > 0) {
+                live_merge(L, ln, ctx->prim_order + st[v], bn);
+                ln += bn;
+            }
+        } else if (v < bhi) { /* several (a merge each would cost more): scan */
+            ln = 0;
+            for (uint16_t i = 0; i < n; i++)
+                if (rows[2u * i] <= bhi)
+                    L[ln++] = i; /* the finished ones go below */
+        }
+        ctx->live_v = (uint16_t)(bhi + 1u);
+        unsigned kept = 0;
+        for (unsigned q = 0; q < ln; q++) {
+            uint16_t i = L[q];
+            if (rows[2u * i + 1u] < blo)
+                continue; /* finished: no later band of the pass touches it */
+            L[kept++] = i;
+            draw_prim(ctx, &rb, &tc, i, bv, bend, 1);
+        }
+        ctx->live_n = (uint16_t)kept;
+        return;
+    }
+    /* Live groups: those with row0 < row_hi of some band so far and
+     * row1 >= this band's row_lo, in bin order. */
+    if (restart) {
+        ctx->grp_next = 0;
+        ctx->grp_nlive = 0;
+    }
+    uint8_t *live = ctx->grp_live;
+    unsigned nlive = ctx->grp_nlive;
+    while (ctx->grp_next < ctx->grp_count &&
+           ctx->grp[ctx->grp_order[ctx->grp_next]].row0 < rb.row_hi) {
+        uint8_t k = ctx->grp_order[ctx->grp_next++];
+        unsigned j = nlive++;
+        for (; j > 0 && live[j - 1u] > k; j--) /* keep bin order */
+            live[j] = live[j - 1u];
+        live[j] = k;
+    }
+    unsigned kept = 0;
+    for (unsigned q = 0; q < nlive; q++) {
+        uint16_t k = live[q];
+        if (ctx->grp[k].row1 < rb.row_lo)
+            continue; /* finished: no later band of the pass touches it */
+        live[kept++] = (uint8_t)k;
+        /* state before the group: the flags of the band start, or of the
+         * last state record of an earlier group */
+        if (k > 0)
+            rb.flags = ctx->grp[k].flags;
+        uint16_t i1 = (uint16_t)((k + 1u) * g > n ? n : (k + 1u) * g);
+        if (rows) {
+            for (uint16_t i = (uint16_t)(k * g); i < i1; i++)
+                if (!(rows[2u * i + 1u] < blo || rows[2u * i] > bhi))
+                    draw_prim(ctx, &rb, &tc, i, bv, bend, 1);
+        } else {
+            for (uint16_t i = (uint16_t)(k * g); i < i1; i++)
+                draw_prim(ctx, &rb, &tc, i, bv, bend, 0);
+        }
+    }
+    ctx->grp_nlive = (uint8_t)kept;
 }
 
 int mr_frame_begin(mr_ctx *ctx, mr_draw_fn draw, void *draw_user)
@@ -369,8 +674,13 @@ int mr_frame_begin(mr_ctx *ctx, mr_draw_fn draw, void *draw_user)
         return MR_E_INVALID_OPERATION;
     mr_stats z = {0};
     ctx->stats = z;
+    for (int i = 0; i < 3; i++) {
+        ctx->frame_clear[i] = ctx->st.clear_color[i];
+        ctx->clear_rgb[i] = q16_to_u8(ctx->st.clear_color[i]);
+    }
+    ctx->frame_enables = ctx->st.enables;
 #if MR_CFG_STATE_SNAPSHOT
-    ctx->saved = ctx->st;
+    snap_take(ctx);
 #endif
     ctx->draw = draw;
     ctx->draw_user = draw_user;
@@ -389,11 +699,7 @@ int mr_frame_begin(mr_ctx *ctx, mr_draw_fn draw, void *draw_user)
  * clear and of the AA resolve), else 0. */
 static uint32_t frame_dither_flag(const mr_ctx *ctx)
 {
-#if MR_CFG_STATE_SNAPSHOT
-    uint32_t en = ctx->saved.enables;
-#else
-    uint32_t en = ctx->st.enables;
-#endif
+    uint32_t en = ctx->frame_enables;
     return (en & MR_CAP_BIT(MR_DITHER)) ? MR_RF_DITHER : 0;
 }
 
@@ -405,14 +711,8 @@ static void draw_rows(mr_ctx *ctx, mr_rband *rb, int y0, int y1)
     rb->row_hi = (int16_t)y1;
     {
         /* The clear colour is GL state of the frame start. */
-#if MR_CFG_STATE_SNAPSHOT
-        const mr_q16_t *cc = ctx->saved.clear_color;
-#else
-        const mr_q16_t *cc = ctx->st.clear_color;
-#endif
         rb->flags = frame_dither_flag(ctx);
-        uint8_t rgb[3] = {q16_to_u8(cc[0]), q16_to_u8(cc[1]), q16_to_u8(cc[2])};
-        mr_raster_clear(rb, rgb);
+        mr_raster_clear(rb, ctx->clear_rgb);
         rb->flags = 0;
     }
     for (int y = y0; y < y1;) {

@@ -438,11 +438,7 @@ void mr_ray_band(mr_ctx *ctx, const mr_rband *rb0)
     if (MR_ENABLED(ctx, MR_DITHER))
         rb.flags |= MR_RF_DITHER;
 #endif
-#if MR_CFG_STATE_SNAPSHOT
-    const mr_q16_t *cc = ctx->saved.clear_color;
-#else
-    const mr_q16_t *cc = st->clear_color;
-#endif
+    const mr_q16_t *cc = ctx->frame_clear; /* state of the frame start */
     const mr_q16_t bg[3] = {cc[0], cc[1], cc[2]};
     mr_q16_t P[16];
     mr_get_matrix(ctx, MR_PROJECTION, P);

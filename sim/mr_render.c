@@ -1,7 +1,7 @@
 /*
  * mr-render - renders a scene file with the microraster core into a PPM.
  *
- *   mr-render SCENE -o OUT.ppm|OUT.png [--format F] [--band ROWS] [--bin PRIMS]
+ *   mr-render SCENE -o OUT.ppm|OUT.png [--format F] [--band ROWS] [--bin PRIMS | --bin-bytes N]
  *             [--repeat N] [--fast] [--aa] [--stats] [--frames N --spin DEG]
  *             [--progress | -q] [--help]
  *
@@ -51,6 +51,7 @@ static const char usage_text[] =
     "                        vertices each: MR_BIN_BYTES(2*PRIMS, PRIMS) bytes\n"
     "                        (default 65536, 16..16777216); a smaller bin makes the\n"
     "                        core run the scene in several geometry passes\n"
+    "  --bin-bytes N         the bin's size in bytes instead (MR_BIN_MIN_BYTES..)\n"
     "  --repeat N            render N frames and print the time per frame\n"
     "  --fast                mr_hint_perspective(MR_FASTEST): affine colours\n"
     "  --aa                  antialiasing: 2x2 supersampling resolved per band\n"
@@ -215,6 +216,10 @@ int main(int argc, char **argv)
         } else if (strcmp(a, "--bin") == 0) {
             NEEDS_VALUE();
             opt.bin_prims = (uint32_t)parse_count("--bin", val, MR_SIM_BIN_MIN, MR_SIM_BIN_MAX);
+        } else if (strcmp(a, "--bin-bytes") == 0) {
+            NEEDS_VALUE();
+            opt.bin_bytes = (uint32_t)parse_count("--bin-bytes", val, MR_BIN_MIN_BYTES,
+                                                  MR_SIM_BIN_BYTES(MR_SIM_BIN_MAX));
         } else if (strcmp(a, "--repeat") == 0) {
             NEEDS_VALUE();
             repeat = parse_count("--repeat", val, 1, 100000000L);

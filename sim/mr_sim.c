@@ -68,7 +68,7 @@ int mr_sim_open(mr_sim *s, const mr_scene *sc, const mr_sim_opts *o, char *err,
     }
     uint32_t cbytes = MR_BAND_COLOR_BYTES(f, s->w, rows);
     uint32_t dbytes = MR_BAND_DEPTH_BYTES(s->w, rows);
-    uint32_t bbytes = MR_SIM_BIN_BYTES(s->opt.bin_prims);
+    uint32_t bbytes = s->opt.bin_bytes ? s->opt.bin_bytes : MR_SIM_BIN_BYTES(s->opt.bin_prims);
     s->ctx = calloc(1, sizeof *s->ctx);
     for (int i = 0; i < s->opt.color_count; i++)
         s->color[i] = calloc(1, cbytes);

@@ -32,6 +32,7 @@ typedef struct mr_sim_opts {
     int format;          /* enum mr_format (mr_sim_opts_default: RGB888) */
     int band_rows;       /* 0 or >= height: the whole frame in one band */
     uint32_t bin_prims;  /* 0: MR_SIM_BIN_DEFAULT */
+    uint32_t bin_bytes;  /* --bin-bytes: the bin's size in bytes; 0: from bin_prims */
     int fast;            /* mr_hint_perspective(MR_FASTEST) */
     int color_count;     /* 1 or 2 colour buffers (ping-pong); 0 = 1 */
     int aa;              /* mr_set_aa samples: 0 off, 4 (needs MR_CFG_AA) */

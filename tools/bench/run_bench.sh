@@ -75,16 +75,14 @@ done
 # The 24 KB configuration: 10-row bands, the bin what is left of 24,576 bytes.
 echo "bench: 24 KB configuration (sphere, 10-row bands, small bin)" >&2
 BS=${BENCH_SPHERE}
-BINB=$((24576 - CTX - 320 * 10 * 4))
-BINP=$((BINB / 30))
-[ $BINP -lt 16 ] && BINP=16
+BINB=$(((24576 - CTX - 320 * 10 * 4) / 4 * 4))
 valgrind --tool=callgrind --toggle-collect=mr_next_band --callgrind-out-file=$T/cg.24k \
-    $R $BS -o $T/24k.ppm --format rgb565 --band 10 --bin $BINP >/dev/null 2>&1
+    $R $BS -o $T/24k.ppm --format rgb565 --band 10 --bin-bytes $BINB >/dev/null 2>&1
 TOT24=$(callgrind_annotate $T/cg.24k 2>/dev/null | awk '/PROGRAM TOTALS/{gsub(",","",$1); print $1}')
-st=$($R $BS -o $T/st.ppm --format rgb565 --band 10 --bin $BINP --stats)
+st=$($R $BS -o $T/st.ppm --format rgb565 --band 10 --bin-bytes $BINB --stats)
 PASS24=$(echo "$st" | sed 's/.*passes \([0-9]*\),.*/\1/')
-RAM24=$((CTX + 320 * 10 * 4 + BINP * 30))
-echo "24 KB configuration (sphere, 10-row bands, bin $((BINP * 30)) bytes): $TOT24 instructions, $PASS24 passes, RAM $RAM24 bytes"
+RAM24=$((CTX + 320 * 10 * 4 + BINB))
+echo "24 KB configuration (sphere, 10-row bands, bin $BINB bytes): $TOT24 instructions, $PASS24 passes, RAM $RAM24 bytes"
 SPI=$(awk 'BEGIN{printf "%.2f", 320*240*2*8/62.5e6*1e3}')
 echo "SPI wire time of a 320x240 RGB565 frame at 62.5 MHz: $SPI ms"
 {
@@ -102,7 +100,7 @@ echo "| scene | band | instr/frame | instr/px | instr/tri | geometry | clear | r
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 cat $TAB
 echo
-echo "24 KB configuration (sphere, 10-row bands, bin of $((BINP * 30)) bytes so that context + bands + bin"
+echo "24 KB configuration (sphere, 10-row bands, bin of $BINB bytes so that context + bands + bin"
 echo "= $RAM24 bytes): $TOT24 instructions per frame in $PASS24 geometry passes."
 echo
 echo "SPI wire time of a 320x240 RGB565 frame at 62.5 MHz: $SPI ms."
