@@ -279,6 +279,16 @@ void mr_format_unpack(int f, const void *rowp, int x, uint8_t rgb[3])
 /* ------------------------------------------------------------------ */
 /* Spans                                                                */
 /* ------------------------------------------------------------------ */
+/* MR_LANES64: 64-bit registers (host builds) step two 32-bit pixel
+ * values in one add (span_px). */
+#ifndef MR_LANES64
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define MR_LANES64 1
+#else
+#define MR_LANES64 0
+#endif
+#endif
+
 typedef struct span {
     uint8_t *row;
     mr_z16_t *zrow;
@@ -310,9 +320,48 @@ static inline __attribute__((always_inline)) void span_px(
         intptr_t i = (intptr_t)x0 - x1 - 1;
         (void)dith;
         (void)y;
+#if MR_LANES64
+        if (smooth) {
+            /* two channels per 64-bit register: g above z, r above b.
+             * A low lane holds the exact plane value of each pixel drawn
+             * (z in [0, 2^30), b in [0, 2^24): see plane; perspective
+             * colours lie between their segment ends in [0, 2^24)), and
+             * from such a value plus the sign-extended step the next
+             * pixel's value (congruent mod 2^32, in the same range) is
+             * reached without a carry or borrow: the sum lies in
+             * [-2^31, 2^31 + 2^30), where only one value is congruent.
+             * So the high lanes step exactly as the 32-bit g and r did
+             * (a carry after the last pixel is never used). */
+            uint64_t gz = ((uint64_t)g << 32) | z;
+            const uint64_t dgz = ((uint64_t)dg << 32) + (uint64_t)(int64_t)(int32_t)dz;
+            uint64_t rb = ((uint64_t)r << 32) | b;
+            const uint64_t drb = ((uint64_t)dr << 32) + (uint64_t)(int64_t)(int32_t)db;
+            do {
+                if (ztest) {
+                    /* z < 2^30 (plane): the depth is the truncation */
+                    const mr_z16_t zz = (mr_z16_t)((uint32_t)gz >> 14);
+                    if (zz < ze[i]) {
+                        ze[i] = zz;
+                        ce[i] = (uint16_t)(((rb >> 40) & 0xF800u) | ((gz >> 45) & 0x7E0u) |
+                                           ((uint32_t)rb >> 19));
+                    }
+                } else {
+                    ce[i] = (uint16_t)(((rb >> 40) & 0xF800u) | ((gz >> 45) & 0x7E0u) |
+                                       ((uint32_t)rb >> 19));
+                }
+                gz += dgz;
+                rb += drb;
+            } while (++i != 0);
+            return;
+        }
+#endif
         do {
             if (ztest) {
+#if MR_LANES64
+                const mr_z16_t zz = (mr_z16_t)(z >> 14); /* z < 2^30 (plane) */
+#else
                 uint32_t zz = z >> 14;
+#endif
                 if (zz < ze[i]) {
                     ze[i] = (mr_z16_t)zz;
                     ce[i] = (uint16_t)(((r >> 8) & 0xF800u) | ((g >> 13) & 0x7E0u) | (b >> 19));
@@ -416,12 +465,18 @@ static const span_fn mr_spans[MR_FMT_COUNT][4] = {MR_S0, MR_S1, MR_S2, MR_S3, MR
 #define MR_SETUP_INLINE inline __attribute__((always_inline))
 #endif
 
-/* floor(a / b) and a / b (C truncation) for b > 0, through mr_sdiv64
- * (the C division, or an exact 64/32 routine without a hardware divide) */
-static inline int64_t floor_div(int64_t a, int64_t b)
+/* floor(a / b) with *rem = a - b floor(a / b) in [0, b), and a / b (C
+ * truncation), for b > 0, through mr_sdiv64 (the C division, or an exact
+ * 64/32 routine without a hardware divide) */
+static inline int64_t floor_divmod(int64_t a, int64_t b, int64_t *rem)
 {
     int64_t r, q = mr_sdiv64(a, b, &r);
-    return (r != 0 && a < 0) ? q - 1 : q;
+    if (r < 0) { /* a < 0, inexact */
+        r += b;
+        q--;
+    }
+    *rem = r;
+    return q;
 }
 
 static inline int64_t div_pos(int64_t a, int64_t b)
@@ -431,7 +486,8 @@ static inline int64_t div_pos(int64_t a, int64_t b)
 }
 
 /* Exact edge walk. Per row y (centre py = 16 y + 8) an edge p -> q bounds
- * the span by E(x) = dx (py - y0) - dy (16 x + 8 - x0) >= thr:
+ * the span by E(x) = dx (py - y0) - dy (16 x + 8 - x0) >= thr (top-left
+ * rule: thr 0 for dy < 0, 1 for dy > 0; horizontal edges only limit rows):
  *   dy < 0: x >= ceil(N / D),  N = thr - E(0), D = -16 dy
  *   dy > 0: x <= floor(N / D), N = E(0) - thr, D = 16 dy
  * N changes by the constant S = -+16 dx from row to row, so it is kept as
@@ -445,57 +501,64 @@ typedef struct edda {
     int32_t q, r, sq, sr, D;
 } edda;
 
-static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert *q, int y)
+static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert *q, int y,
+                                      const int lower)
 {
+    /* lower: a lower bound, dy < 0 (thr 0); else an upper one, dy > 0
+     * (thr 1) */
     int64_t dx = (int64_t)q->x_q4 - p->x_q4;
     int64_t dy = (int64_t)q->y_q4 - p->y_q4;
-    int64_t thr = (dy < 0 || (dy == 0 && dx > 0)) ? 0 : 1;
     /* |dx|, |dy| < 2^16 and the row offsets < 2^20: int32 factors */
     int64_t e0 = mr_smul64((int32_t)dx, 16 * (int32_t)y + 8 - p->y_q4) -
                  mr_smul64((int32_t)dy, 8 - (int32_t)p->x_q4);
     int64_t N, S, D;
-    if (dy < 0) {
-        N = thr - e0;
+    if (lower) {
+        N = -e0;
         S = -16 * dx;
         D = -16 * dy;
     } else {
-        N = e0 - thr;
+        N = e0 - 1;
         S = 16 * dx;
         D = 16 * dy;
     }
-    int64_t sq = floor_div(S, D);
-    if (dy < 0) { /* lower bound: q = ceil(N / D), N = q D - r */
-        int64_t qq = -floor_div(-N, D);
-        e->q = (int32_t)qq;
-        e->r = (int32_t)(mr_smul64((int32_t)qq, (int32_t)D) - N); /* |qq| < 2^30 */
+    int64_t r, sr, sq = floor_divmod(S, D, &sr);
+    if (lower) { /* q = ceil(N / D) = -floor(-N / D), N = q D - r */
+        e->q = (int32_t)-floor_divmod(-N, D, &r);
     } else {
-        int64_t qq = floor_div(N, D);
-        e->q = (int32_t)qq;
-        e->r = (int32_t)(N - mr_smul64((int32_t)qq, (int32_t)D));
+        e->q = (int32_t)floor_divmod(N, D, &r);
     }
+    e->r = (int32_t)r;
     e->sq = (int32_t)sq;
-    e->sr = (int32_t)(S - mr_smul64((int32_t)sq, (int32_t)D)); /* |sq| <= 2^20 */
+    e->sr = (int32_t)sr;
     e->D = (int32_t)D;
 }
 
 /* A plane: value at pixel centre P (Q4) = base + (gx (Px - ax) + gy (Py - ay)) >> 4
- * (gradients per pixel, fixed point). With Px = 16 x + 8, Py = 16 y + 8 this
- * is exactly c0 + gx x + gy y, c0 = base + (gx (8 - ax) + gy (8 - ay)) >> 4
- * (the multiples of 16 pass through the floor shift unchanged), so the
- * value at a pixel is a sum of steps; it is kept modulo 2^32 (uint32),
- * which gives the same low 32 bits as the 64-bit evaluation. */
-typedef struct plane {
-    uint32_t gx, gy, c0;
-} plane;
+ * (gradients per pixel, fixed point). With Px = 16 x + 8, Py = 16 y + 8 the
+ * value at (x + i, y + j) is exactly that at (x, y) + gx i + gy j (the
+ * multiples of 16 pass through the floor shift unchanged), so the value at
+ * a pixel is a sum of steps; it is kept modulo 2^32 (uint32), which gives
+ * the same low 32 bits as the 64-bit evaluation.
+ * Range at a pixel centre P in the closed triangle (every pixel drawn):
+ * the unrounded plane interpolates the vertex values, 2^F f + bias with f
+ * in [0, fmax]; gx and gy are the exact gradients rounded to nearest
+ * (error <= 1/2 each), |Px - ax|, |Py - ay| < 2^16, so the value is off
+ * by less than (2^16 + 2^16) / (2 * 16) + 1 = 2^12 + 1. Depth (F = 14,
+ * bias 2^13, fmax = 65535) lies in (0, 2^30), an affine colour (F = 16,
+ * bias 2^15, fmax = 255) in (0, 2^24): no wrap, and z >> 14 < 2^16. */
 
 /* The triangle's geometry shared by its planes. */
 typedef struct pgeo {
     int64_t abx, aby, acx, acy, area, half;
-    uint64_t ox, oy; /* 8 - ax, 8 - ay */
+    uint64_t ox, oy; /* 16 xl + 8 - ax, 16 y0 + 8 - ay: P of the first value */
+    uint32_t sq;     /* the lower bound's step per row */
 } pgeo;
 
-static MR_SETUP_INLINE void plane_init(plane *pl, int64_t fa, int64_t fb, int64_t fc, int F,
-                       const pgeo *g, int64_t bias)
+/* A plane's x gradient, its value at (xl, y0) (the first row's lower
+ * bound) and its step to the next row's bound, gy + gx sq (mod 2^32). */
+static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *sto, int64_t fa,
+                                       int64_t fb, int64_t fc, int F, const pgeo *g,
+                                       int64_t bias)
 {
     int64_t db = fb - fa, dc = fc - fa;
     /* |db|, |dc| < 2^24 (values below 255 2^16), edge vectors < 2^16:
@@ -510,11 +573,11 @@ static MR_SETUP_INLINE void plane_init(plane *pl, int64_t fa, int64_t fb, int64_
     int64_t gx = div_pos(nx >= 0 ? nx + half : nx - half, area);
     int64_t gy = div_pos(ny >= 0 ? ny + half : ny - half, area);
     uint64_t t = (uint64_t)gx * g->ox + (uint64_t)gy * g->oy;
-    /* arithmetic shift of the wrapped sum: bits 4..35 are exact */
-    uint64_t sh = (t >> 4) | ((t >> 63) ? ~(~(uint64_t)0 >> 4) : 0);
-    pl->gx = (uint32_t)gx;
-    pl->gy = (uint32_t)gy;
-    pl->c0 = (uint32_t)((uint64_t)((fa << F) + bias) + sh);
+    /* the value is kept mod 2^32: of the floor shift t >> 4 (arithmetic)
+     * only bits 4..35 of the wrapped sum matter, the logical shift's */
+    *gxo = (uint32_t)gx;
+    *vo = (uint32_t)((fa << F) + bias) + (uint32_t)(t >> 4);
+    *sto = (uint32_t)gy + (uint32_t)gx * g->sq;
 }
 
 static inline int32_t clamp_colour16(int64_t v)
@@ -624,19 +687,21 @@ typedef struct tri_st {
     uint32_t rflags;  /* raster flags it was set up with */
     int16_t next_row; /* first row not drawn yet */
     int16_t row1;     /* last row of the triangle */
-    uint8_t ztest, smooth, persp, fidx;
+    uint8_t mode; /* 4 persp + 2 ztest + smooth (persp implies smooth) */
+    uint8_t smooth, persp, fidx;
     /* Each side (lower bounds L, upper bounds H) walks one edge, L[0] /
      * H[0]. A side of two edges switches at the row of their shared
      * (middle) vertex, lsw / hsw (-1: no switch left), to L[1] / H[1]
      * (set up at that row): above it the first edge's bound is the exact
-     * bound of the side, below it the second's (side_init); at a row
-     * whose centre is the vertex's y (lex / hex) it takes both. */
+     * bound of the side, below it the second's (side_init). */
     int16_t lsw, hsw;
-    uint8_t lex, hex;
     edda L[2], H[2];
-    uint32_t zr, cr[3], qr;       /* plane values at x = 0 of next_row */
-    uint32_t gxz, gyz, gxq, gyq;  /* depth and q gradients */
-    uint32_t gxc[3], gyc[3];      /* colour (or c*q) gradients */
+    /* plane values at (L[0].q, next_row), the lower bound of the row, mod
+     * 2^32, their x gradients and their steps to the next row's bound,
+     * st = gy + gx L[0].sq (one gx more when the bound moves by sq + 1) */
+    uint32_t zl, cl[3], ql;
+    uint32_t stz, stc[3], stq;
+    uint32_t gxz, gxc[3], gxq;
     int32_t pr, pg, pb;           /* provoking colour, Q.16 */
 } tri_st;
 
@@ -675,40 +740,37 @@ static int persp_flat_enough(const mr_bvert *a, const mr_bvert *b, const mr_bver
     return dc * (qmax - qmin) < 2u * qmin;
 }
 
-/* One side of a triangle (its lower or its upper bound edges e0 and e1,
- * e1 NULL for a single edge) from row row0; returns the switch row (-1:
- * none). Two edges of a side chain through the middle vertex M (y
- * strictly monotone along them): the top one spans the rows above M, the
- * bottom one those below. For a row centre py < M.y the top edge's
+/* A side of two edges (its lower or its upper bounds: the top one
+ * tp -> tq, the bottom one bp -> bq, of which a horizontal one is no
+ * bound; M.y = my) from row row0; returns the switch row (-1: none).
+ * The two edges chain through the middle vertex M (y strictly monotone
+ * along them): the top one spans the rows above M, the bottom one those
+ * below. For a row centre py < M.y the top edge's
  * crossing xt(py) is a point of the triangle, strictly inside the bottom
  * edge's half-plane (it lies on the bottom line only at M), so every
  * pixel x with E_top(x) >= thr_top >= 0 has the integer E_bot(x) > 0,
  * i.e. >= 1 >= thr_bot: the top edge's bound is the tighter one, the
  * max (min) of the two bounds the old walk took. Below M the same holds
- * with the edges exchanged; at py = M.y (M.y = 8 mod 16) both are
- * taken. So the side walks one edge per row, with the same bounds. */
-static MR_SETUP_INLINE int16_t side_init(edda *e, uint8_t *ex, const mr_bvert *const e0[2],
-                         const mr_bvert *const e1[2], int row0)
+ * with the edges exchanged. At py = M.y (M.y = 8 mod 16) both edges give
+ * the same bound: M lies on each, so E(x) = -dy (16 x + 8 - M.x) for
+ * both, and the two edges of a side have dy of one sign, hence one thr
+ * (0 for dy < 0, 1 for dy > 0): one inequality in x. So the side walks
+ * one edge per row, with the same bounds, the bottom one from row rm. */
+static MR_SETUP_INLINE int16_t side_init(edda *e, const mr_bvert *tp, const mr_bvert *tq,
+                                         const mr_bvert *bp, const mr_bvert *bq, int top_flat,
+                                         int bot_flat, int my, int row0, const int lower)
 {
-    if (e1 == 0) {
-        edda_init(&e[0], e0[0], e0[1], row0);
-        return -1;
-    }
-    const mr_bvert *m = e0[1] == e1[0] ? e0[1] : e0[0]; /* shared vertex */
-    int y0 = e0[0]->y_q4 < e0[1]->y_q4 ? e0[0]->y_q4 : e0[1]->y_q4;
-    int y1 = e1[0]->y_q4 < e1[1]->y_q4 ? e1[0]->y_q4 : e1[1]->y_q4;
-    const mr_bvert *const *top = y0 < y1 ? e0 : e1, *const *bot = y0 < y1 ? e1 : e0;
-    int my = m->y_q4;
     int rm = (my + 7) >> 4; /* first row with centre >= M.y */
-    int exact = (my & 15) == 8; /* the centre of row rm is M.y */
-    if (row0 > rm || (row0 == rm && !exact)) {
-        edda_init(&e[0], bot[0], bot[1], row0);
-        return -1;
+    int16_t sw = -1;
+    if (top_flat || (!bot_flat && row0 >= rm)) {
+        tp = bp;
+        tq = bq;
+    } else if (!bot_flat) {
+        edda_init(&e[1], bp, bq, rm, lower);
+        sw = (int16_t)rm;
     }
-    edda_init(&e[0], top[0], top[1], row0);
-    edda_init(&e[1], bot[0], bot[1], rm);
-    *ex = (uint8_t)exact;
-    return (int16_t)rm;
+    edda_init(&e[0], tp, tq, row0, lower);
+    return sw;
 }
 
 /* Sets t up at the first row >= rb->row_lo; 0 when nothing is drawn. */
@@ -716,13 +778,15 @@ static int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a, const mr_
                      const mr_bvert *c)
 {
     const mr_bvert *prov = c;
-    int ymin = a->y_q4, ymax = a->y_q4;
-    if (b->y_q4 < ymin) ymin = b->y_q4;
-    if (c->y_q4 < ymin) ymin = c->y_q4;
-    if (b->y_q4 > ymax) ymax = b->y_q4;
-    if (c->y_q4 > ymax) ymax = c->y_q4;
-    int row0 = (ymin - 8 + 15) >> 4; /* first row centre >= ymin */
-    int row1 = (ymax - 8) >> 4;      /* last row centre <= ymax */
+    /* the vertices sorted by y: top T, middle M, bottom B; odd: (T, M, B)
+     * is an odd permutation of (a, b, c) */
+    const mr_bvert *T = a, *M = b, *B = c, *sw;
+    int odd = 0;
+    if (M->y_q4 < T->y_q4) { sw = T; T = M; M = sw; odd ^= 1; }
+    if (B->y_q4 < M->y_q4) { sw = M; M = B; B = sw; odd ^= 1; }
+    if (M->y_q4 < T->y_q4) { sw = T; T = M; M = sw; odd ^= 1; }
+    int row0 = ((int)T->y_q4 - 8 + 15) >> 4; /* first row centre >= ymin */
+    int row1 = ((int)B->y_q4 - 8) >> 4;      /* last row centre <= ymax */
     if (row0 < rb->row_lo) row0 = rb->row_lo;
     if (row0 > row1 || row0 >= rb->row_hi)
         return 0;
@@ -731,22 +795,25 @@ static int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a, const mr_
                    mr_smul64((int32_t)c->x_q4 - (int32_t)ax, (int32_t)b->y_q4 - (int32_t)ay);
     if (area == 0)
         return 0;
-    if (area < 0) {
+    if (area < 0) { /* wound a -> c -> b: (T, M, B) against it flips */
         const mr_bvert *tv = b;
         b = c;
         c = tv;
         area = -area;
+        odd ^= 1;
     }
 
-    /* Edges: lower bounds (dy < 0) and upper bounds (dy > 0); a triangle
-     * has one or two of each. A horizontal edge only limits the rows:
+    /* Edges, in the winding a -> b -> c: lower bounds (going up, dy < 0)
+     * and upper bounds (dy > 0). The winding runs T -> M -> B (!odd) or
+     * T -> B -> M: the long edge B -> T is a lower bound and T -> M,
+     * M -> B the upper ones, or T -> B the upper bound and B -> M, M -> T
+     * the lower ones. An edge between vertices of equal y (at most one:
+     * the area is not 0) is horizontal and only limits the rows:
      * E = dx (py - y0) >= thr. */
-    const mr_bvert *ev[3][2] = {{a, b}, {b, c}, {c, a}};
-    int nl = 0, nh = 0, kl[2] = {0, 0}, kh[2] = {0, 0};
-    for (int k = 0; k < 3; k++) {
-        const mr_bvert *p = ev[k][0], *q = ev[k][1];
-        if (q->y_q4 != p->y_q4)
-            continue;
+    const int top_flat = T->y_q4 == M->y_q4, bot_flat = M->y_q4 == B->y_q4;
+    if (top_flat || bot_flat) {
+        const mr_bvert *p = top_flat ? T : M, *q = top_flat ? M : B;
+        if (odd) { sw = p; p = q; q = sw; } /* the winding's direction */
         if ((int)q->x_q4 > (int)p->x_q4) { /* thr 0: py >= y0 */
             int r = ((int)p->y_q4 + 7) >> 4;
             if (r > row0) row0 = r;
@@ -754,20 +821,18 @@ static int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a, const mr_
             int r = ((int)p->y_q4 - 9) >> 4;
             if (r < row1) row1 = r;
         }
+        if (row0 > row1 || row0 >= rb->row_hi)
+            return 0;
     }
-    if (row0 > row1 || row0 >= rb->row_hi)
-        return 0;
-    for (int k = 0; k < 3; k++) {
-        const mr_bvert *p = ev[k][0], *q = ev[k][1];
-        if (q->y_q4 < p->y_q4)
-            kl[nl++] = k;
-        else if (q->y_q4 > p->y_q4)
-            kh[nh++] = k;
+    if (!odd) {
+        edda_init(&t->L[0], B, T, row0, 1);
+        t->lsw = -1;
+        t->hsw = side_init(t->H, T, M, M, B, top_flat, bot_flat, M->y_q4, row0, 0);
+    } else {
+        edda_init(&t->H[0], T, B, row0, 0);
+        t->hsw = -1;
+        t->lsw = side_init(t->L, M, T, B, M, top_flat, bot_flat, M->y_q4, row0, 1);
     }
-    if (nl == 0 || nh == 0)
-        return 0;
-    t->lsw = side_init(t->L, &t->lex, ev[kl[0]], nl == 2 ? ev[kl[1]] : 0, row0);
-    t->hsw = side_init(t->H, &t->hex, ev[kh[0]], nh == 2 ? ev[kh[1]] : 0, row0);
 
     pgeo pg;
     pg.abx = (int64_t)b->x_q4 - ax;
@@ -776,8 +841,9 @@ static int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a, const mr_
     pg.acy = (int64_t)c->y_q4 - ay;
     pg.area = area;
     pg.half = area / 2;
-    pg.ox = (uint64_t)(8 - ax);
-    pg.oy = (uint64_t)(8 - ay);
+    pg.ox = (uint64_t)(16 * (int64_t)t->L[0].q + 8 - ax);
+    pg.oy = (uint64_t)(16 * (int64_t)row0 + 8 - ay);
+    pg.sq = (uint32_t)t->L[0].sq;
     uint32_t fl = rb->flags;
     int ztest = (fl & MR_RF_DEPTH_TEST) && rb->depth != NULL;
     int flat = (fl & MR_RF_FLAT) != 0;
@@ -791,16 +857,16 @@ static int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a, const mr_
     t->fidx = (uint8_t)((ztest ? 2 : 0) + (smooth ? 1 : 0));
     if (mr_spans[rb->format][t->fidx] == 0)
         return 0;
-    t->ztest = (uint8_t)ztest;
     t->smooth = (uint8_t)smooth;
     t->persp = (uint8_t)persp;
+    t->mode = (uint8_t)(4 * persp + 2 * ztest + smooth);
     t->rflags = fl;
     t->next_row = (int16_t)row0;
     t->row1 = (int16_t)row1;
 
-    plane pz, pc[3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, pq = {0, 0, 0};
-    plane_init(&pz, a->z16, b->z16, c->z16, 14, &pg, 1 << 13);
+    plane_init(&t->gxz, &t->zl, &t->stz, a->z16, b->z16, c->z16, 14, &pg, 1 << 13);
     const uint8_t *ca = &a->r, *cb = &b->r, *cc = &c->r;
+    t->gxq = t->ql = t->stq = 0;
     if (persp) {
         int emax = a->invw_e;
         if (b->invw_e > emax) emax = b->invw_e;
@@ -809,28 +875,21 @@ static int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a, const mr_
         int64_t qa = sa > 15 ? 0 : a->invw_m >> sa;
         int64_t qb = sb > 15 ? 0 : b->invw_m >> sb;
         int64_t qc = sc > 15 ? 0 : c->invw_m >> sc;
-        plane_init(&pq, qa, qb, qc, 14, &pg, 0);
+        plane_init(&t->gxq, &t->ql, &t->stq, qa, qb, qc, 14, &pg, 0);
         for (int k = 0; k < 3; k++)
-            plane_init(&pc[k], ca[k] * qa, cb[k] * qb, cc[k] * qc, 6, &pg, 0);
+            plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k] * qa, cb[k] * qb, cc[k] * qc,
+                       6, &pg, 0);
     } else if (smooth) {
         for (int k = 0; k < 3; k++)
-            plane_init(&pc[k], ca[k], cb[k], cc[k], 16, &pg, 1 << 15);
+            plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k], cb[k], cc[k], 16, &pg,
+                       1 << 15);
+    } else {
+        for (int k = 0; k < 3; k++)
+            t->gxc[k] = t->cl[k] = t->stc[k] = 0;
     }
     t->pr = (int32_t)prov->r << 16;
     t->pg = (int32_t)prov->g << 16;
     t->pb = (int32_t)prov->b << 16;
-    uint32_t yrow = (uint32_t)row0;
-    t->gxz = pz.gx;
-    t->gyz = pz.gy;
-    t->zr = pz.c0 + pz.gy * yrow;
-    t->gxq = pq.gx;
-    t->gyq = pq.gy;
-    t->qr = pq.c0 + pq.gy * yrow;
-    for (int k = 0; k < 3; k++) {
-        t->gxc[k] = pc[k].gx;
-        t->gyc[k] = pc[k].gy;
-        t->cr[k] = pc[k].c0 + pc[k].gy * yrow;
-    }
     return 1;
 }
 
@@ -893,11 +952,12 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     s.dith = (t->rflags & MR_RF_DITHER) != 0;
     const uint32_t pr = (uint32_t)t->pr, pg = (uint32_t)t->pg, pb = (uint32_t)t->pb;
     const int32_t W1 = (int32_t)rb->width - 1;
-    uint32_t zr = t->zr, qr = t->qr;
-    uint32_t cr0 = t->cr[0], cr1 = t->cr[1], cr2 = t->cr[2];
-    const uint32_t gxz = t->gxz, gyz = t->gyz, gxq = t->gxq, gyq = t->gyq;
+    uint32_t zl = t->zl, ql = t->ql;
+    uint32_t cl0 = t->cl[0], cl1 = t->cl[1], cl2 = t->cl[2];
+    uint32_t stz = t->stz, stq = t->stq;
+    uint32_t stc0 = t->stc[0], stc1 = t->stc[1], stc2 = t->stc[2];
+    const uint32_t gxz = t->gxz, gxq = t->gxq;
     const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
-    const uint32_t gyc0 = t->gyc[0], gyc1 = t->gyc[1], gyc2 = t->gyc[2];
     /* one edge walked per side; the second one of a side from its row */
     int32_t l0q = t->L[0].q, l0r = t->L[0].r;
     int32_t l0sq = t->L[0].sq, l0sr = t->L[0].sr, l0D = t->L[0].D;
@@ -911,12 +971,27 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         zrow = rb->depth + band_row * zpitch;
 
     for (int y = row0; y <= row1; y++) {
-        int32_t lo = l0q, hi = h0q;
         if (y == nsw) { /* a side switches to its second edge here (side_init) */
             if (y == lsw) {
+                /* the plane values move along the row to the new edge's
+                 * bound, their steps to its sq (st = gy + gx sq) */
                 const edda *e = &t->L[1];
-                int32_t l1 = e->q;
-                lo = (t->lex && lo > l1) ? lo : l1;
+                uint32_t dq = (uint32_t)e->q - (uint32_t)l0q;
+                uint32_t dsq = (uint32_t)e->sq - (uint32_t)l0sq;
+                zl += gxz * dq;
+                stz += gxz * dsq;
+                if (persp || smooth) {
+                    cl0 += gxc0 * dq;
+                    cl1 += gxc1 * dq;
+                    cl2 += gxc2 * dq;
+                    stc0 += gxc0 * dsq;
+                    stc1 += gxc1 * dsq;
+                    stc2 += gxc2 * dsq;
+                }
+                if (persp) {
+                    ql += gxq * dq;
+                    stq += gxq * dsq;
+                }
                 l0q = e->q;
                 l0r = e->r;
                 l0sq = e->sq;
@@ -926,7 +1001,6 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
             }
             if (y == hsw) {
                 const edda *e = &t->H[1];
-                hi = (t->hex && hi < e->q) ? hi : e->q;
                 h0q = e->q;
                 h0r = e->r;
                 h0sq = e->sq;
@@ -936,11 +1010,32 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
             }
             nsw = next_switch(lsw, hsw);
         }
+        const int32_t lo = l0q;
+        int32_t hi = h0q;
+        /* the plane values at (lo, y) */
+        const uint32_t z = zl, q0 = ql, c0s = cl0, c1s = cl1, c2s = cl2;
+        /* to row y + 1: x = lo moves by sq, or sq + 1 */
         l0q += l0sq; /* ceil form: N = q D - r, 0 <= r < D */
         l0r -= l0sr;
+        zl += stz;
+        if (persp || smooth) {
+            cl0 += stc0;
+            cl1 += stc1;
+            cl2 += stc2;
+        }
+        if (persp)
+            ql += stq;
         if (l0r < 0) {
             l0r += l0D;
             l0q++;
+            zl += gxz;
+            if (persp || smooth) {
+                cl0 += gxc0;
+                cl1 += gxc1;
+                cl2 += gxc2;
+            }
+            if (persp)
+                ql += gxq;
         }
         h0q += h0sq;
         h0r += h0sr;
@@ -953,13 +1048,10 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
          * an empty span (lo > hi) stays empty after the hi clamp */
         if (hi > W1) hi = W1;
         if (lo <= hi) {
-            uint32_t ulo = (uint32_t)lo;
-            uint32_t z = zr + gxz * ulo;
             if (!persp) {
                 if (smooth)
-                    row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y, z, gxz,
-                             cr0 + gxc0 * ulo, cr1 + gxc1 * ulo, cr2 + gxc2 * ulo, gxc0,
-                             gxc1, gxc2);
+                    row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y, z, gxz, c0s,
+                             c1s, c2s, gxc0, gxc1, gxc2);
                 else
                     row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y, z, gxz, pr,
                              pg, pb, 0, 0, 0);
@@ -968,78 +1060,72 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                  * The q and c*q values at covered pixels lie within 2^31
                  * (vertex values < 2^30 plus gradient rounding), so their
                  * 32-bit sums are the exact plane values. */
-                int32_t q = (int32_t)(qr + gxq * ulo);
+                int32_t q = (int32_t)q0;
                 if (q < 1) q = 1;
-                int32_t c0 = persp_col((int32_t)(cr0 + gxc0 * ulo), q);
-                int32_t c1 = persp_col((int32_t)(cr1 + gxc1 * ulo), q);
-                int32_t c2 = persp_col((int32_t)(cr2 + gxc2 * ulo), q);
+                int32_t c0 = persp_col((int32_t)c0s, q);
+                int32_t c1 = persp_col((int32_t)c1s, q);
+                int32_t c2 = persp_col((int32_t)c2s, q);
                 int32_t dr = 0, dg = 0, db = 0;
                 if (hi - lo < MR_PERSP_SEGMENT_PX) {
                     /* one segment (the loop below, unrolled) */
                     int32_t n = hi - lo;
-                    uint32_t uxe = (uint32_t)hi;
-                    q = (int32_t)(qr + gxq * uxe);
-                    if (q < 1) q = 1;
                     if (n > 0) {
                         /* n < MR_PERSP_SEGMENT_PX */
-                        dr = seg_div(persp_col((int32_t)(cr0 + gxc0 * uxe), q) - c0, n);
-                        dg = seg_div(persp_col((int32_t)(cr1 + gxc1 * uxe), q) - c1, n);
-                        db = seg_div(persp_col((int32_t)(cr2 + gxc2 * uxe), q) - c2, n);
+                        uint32_t un = (uint32_t)n;
+                        q = (int32_t)(q0 + gxq * un);
+                        if (q < 1) q = 1;
+                        dr = seg_div(persp_col((int32_t)(c0s + gxc0 * un), q) - c0, n);
+                        dg = seg_div(persp_col((int32_t)(c1s + gxc1 * un), q) - c1, n);
+                        db = seg_div(persp_col((int32_t)(c2s + gxc2 * un), q) - c2, n);
                     }
                     row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y, z, gxz,
                              (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr,
                              (uint32_t)dg, (uint32_t)db);
-                } else
-                for (int32_t x = lo;;) {
-                    int32_t xe = x + MR_PERSP_SEGMENT_PX;
-                    int last = xe > hi;
-                    if (last)
-                        xe = hi;
-                    int32_t n = xe - x;
-                    uint32_t uxe = (uint32_t)xe;
-                    q = (int32_t)(qr + gxq * uxe);
-                    if (q < 1) q = 1;
-                    int32_t e0 = persp_col((int32_t)(cr0 + gxc0 * uxe), q);
-                    int32_t e1 = persp_col((int32_t)(cr1 + gxc1 * uxe), q);
-                    int32_t e2 = persp_col((int32_t)(cr2 + gxc2 * uxe), q);
-                    /* colours are in [0, 2^24): the differences and their
-                     * quotients are exact in 32 bits */
-                    if (n > 0) {
-                        dr = seg_div(e0 - c0, n);
-                        dg = seg_div(e1 - c1, n);
-                        db = seg_div(e2 - c2, n);
+                } else {
+                    uint32_t zs = z;
+                    for (int32_t x = lo;;) {
+                        int32_t xe = x + MR_PERSP_SEGMENT_PX;
+                        int last = xe > hi;
+                        if (last)
+                            xe = hi;
+                        int32_t n = xe - x;
+                        uint32_t ue = (uint32_t)(xe - lo);
+                        q = (int32_t)(q0 + gxq * ue);
+                        if (q < 1) q = 1;
+                        int32_t e0 = persp_col((int32_t)(c0s + gxc0 * ue), q);
+                        int32_t e1 = persp_col((int32_t)(c1s + gxc1 * ue), q);
+                        int32_t e2 = persp_col((int32_t)(c2s + gxc2 * ue), q);
+                        /* colours are in [0, 2^24): the differences and their
+                         * quotients are exact in 32 bits */
+                        if (n > 0) {
+                            dr = seg_div(e0 - c0, n);
+                            dg = seg_div(e1 - c1, n);
+                            db = seg_div(e2 - c2, n);
+                        }
+                        row_span(fmt, ztest, 1, fn, &s, crow, zrow, x, last ? xe : xe - 1, y,
+                                 zs, gxz, (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,
+                                 (uint32_t)dr, (uint32_t)dg, (uint32_t)db);
+                        if (last)
+                            break;
+                        zs += gxz * (uint32_t)n;
+                        c0 = e0;
+                        c1 = e1;
+                        c2 = e2;
+                        x = xe;
                     }
-                    row_span(fmt, ztest, 1, fn, &s, crow, zrow, x, last ? xe : xe - 1, y, z,
-                             gxz, (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr,
-                             (uint32_t)dg, (uint32_t)db);
-                    if (last)
-                        break;
-                    z += gxz * (uint32_t)n;
-                    c0 = e0;
-                    c1 = e1;
-                    c2 = e2;
-                    x = xe;
                 }
             }
         }
-        zr += gyz;
-        if (persp || smooth) {
-            cr0 += gyc0;
-            cr1 += gyc1;
-            cr2 += gyc2;
-        }
-        if (persp)
-            qr += gyq;
         crow += pitch;
         if (fmt < 0 ? zrow != 0 : ztest)
             zrow += zpitch;
     }
     t->next_row = (int16_t)(row1 + 1);
-    t->zr = zr;
-    t->qr = qr;
-    t->cr[0] = cr0;
-    t->cr[1] = cr1;
-    t->cr[2] = cr2;
+    t->zl = zl;
+    t->ql = ql;
+    t->cl[0] = cl0;
+    t->cl[1] = cl1;
+    t->cl[2] = cl2;
     t->L[0].q = l0q;
     t->L[0].r = l0r;
     t->H[0].q = h0q;
@@ -1049,6 +1135,11 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         t->L[0].sr = l0sr;
         t->L[0].D = l0D;
         t->lsw = -1;
+        t->stz = stz;
+        t->stq = stq;
+        t->stc[0] = stc0;
+        t->stc[1] = stc1;
+        t->stc[2] = stc2;
     }
     if (hsw != hsw0) {
         t->H[0].sq = h0sq;
@@ -1090,26 +1181,30 @@ static void tri_rows(tri_st *t, const mr_rband *rb)
         /* a visit that draws a single row (1-row bands, the last row of a
          * band): an instance without the row loop */
         int one = t->next_row >= t->row1 || t->next_row >= rb->row_hi - 1;
-        if (t->persp) {
-            if (t->ztest)
-                MR_ROWS_565(t, rb, 1, 1, 1);
-            else
-                MR_ROWS_565(t, rb, 0, 1, 1);
-        } else if (t->ztest) {
-            if (t->smooth)
-                MR_ROWS_565(t, rb, 1, 1, 0);
-            else
-                MR_ROWS_565(t, rb, 1, 0, 0);
+        /* one jump on the mode */
+        if (one) {
+            switch (t->mode) {
+            case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 1, 0); break;
+            case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 1, 0); break;
+            case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 1, 0); break;
+            case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 1, 0); break;
+            case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 1, 0); break;
+            default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 1, 0); break;
+            }
         } else {
-            if (t->smooth)
-                MR_ROWS_565(t, rb, 0, 1, 0);
-            else
-                MR_ROWS_565(t, rb, 0, 0, 0);
+            switch (t->mode) {
+            case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 0, 0); break;
+            case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 0, 0); break;
+            case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 0, 0); break;
+            case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 0, 0); break;
+            case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 0, 0); break;
+            default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 0, 0); break;
+            }
         }
         return;
     }
 #else
-    if (rb->format == MR_FMT_RGB565 && t->ztest) {
+    if (rb->format == MR_FMT_RGB565 && (t->mode & 2)) {
         if (t->persp)
             MR_ROWS_565(t, rb, 1, 1, 1);
         else if (t->smooth)
@@ -1148,18 +1243,26 @@ void mr_raster_tcache_reset(mr_tcache *tc)
     tc->stored = 0;
 }
 
+/* Without a cache (out of line: its tri_st stays off the cached path's
+ * stack frame). */
+static __attribute__((noinline)) void tri_uncached(const mr_rband *rb, const mr_bvert *bv,
+                                                   const mr_bprim *p)
+{
+    mr_raster_tri(rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2]);
+}
+
 void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
                           const mr_bvert *bv, const mr_bprim *p)
 {
-    const mr_bvert *a = bv + (p->v[0] & MR_BV_MASK), *b = bv + p->v[1], *c = bv + p->v[2];
     if (tc->n == 0) {
-        mr_raster_tri(rb, a, b, c);
+        tri_uncached(rb, bv, p);
         return;
     }
     tri_st *t = (tri_st *)tc->mem + (id & (tc->n - 1u)); /* n: a power of two */
     if (t->tag != id + 1u || t->next_row != rb->row_lo || t->rflags != rb->flags) {
         /* set up in the slot (evicting its triangle, which is then set up
          * afresh when it comes back: the same pixels either way) */
+        const mr_bvert *a = bv + (p->v[0] & MR_BV_MASK), *b = bv + p->v[1], *c = bv + p->v[2];
         t->tag = 0;
         if (!tri_setup(t, rb, a, b, c))
             return;
