@@ -10,6 +10,25 @@
  */
 #include "mr_internal.h"
 
+/* MR_GEOM_FAST: indexed triangles of 3-component arrays take tris_fast
+ * (state prepared once per draw, culled triangles in a short loop, the
+ * same results); about 3.5 KB of Armv6-M code, so -Os builds keep the
+ * general path unless they ask for it. */
+#ifndef MR_GEOM_FAST
+#if defined(__OPTIMIZE_SIZE__)
+#define MR_GEOM_FAST 0
+#else
+#define MR_GEOM_FAST 1
+#endif
+#endif
+/* The hot paths of indexed triangles are inlined into their loop (-Os:
+ * left to the compiler, one copy of each). */
+#if defined(__OPTIMIZE_SIZE__)
+#define MR_HOT static inline
+#else
+#define MR_HOT static inline __attribute__((always_inline))
+#endif
+
 /* A vertex reference during assembly. */
 typedef struct vref {
     mr_pproj *p;          /* projected data, bin indices written back here */
@@ -33,6 +52,28 @@ static uint16_t clamp_u16(int64_t v, int64_t hi)
     return (uint16_t)(v < 0 ? 0 : v > hi ? hi : v);
 }
 
+/* 1/w of project() for 1 <= w < 2^31 into p->invw_m, p->invw_e. */
+static inline __attribute__((always_inline)) void mr_invw(int64_t w, mr_pproj *p)
+{
+#if MR_SOFT_DIV
+    /* the same quotient in two 32-bit digits: 2^62 = 2^30 2^32, w < 2^31:
+     * v = floor(2^30 / w) 2^32 + floor((2^30 mod w) 2^32 / w), the second
+     * a 64/32 division whose quotient fits 32 bits (remainder < w) */
+    uint32_t uw = (uint32_t)w, r32;
+    uint32_t vh = ((uint32_t)1 << 30) / uw;
+    uint32_t vl = mr_udiv64_32((uint64_t)(((uint32_t)1 << 30) - vh * uw) << 32, uw, &r32);
+    uint64_t v = ((uint64_t)vh << 32) | vl; /* 2^31 .. 2^62 */
+#else
+    uint64_t v = ((uint64_t)1 << 62) / (uint64_t)w; /* 2^31 .. 2^62 */
+#endif
+    /* smallest e with v >> e < 2^16: the bit length of v minus 16 */
+    int e = 48 - __builtin_clzll(v);
+    if (e < 0)
+        e = 0;
+    p->invw_m = (uint16_t)(v >> e);
+    p->invw_e = (uint8_t)e;
+}
+
 /* Viewport transform of an inside clip-space point (w > 0):
  * x_q4 = (x/w + 1) * W/2 * 16, y_q4 = (1 - y/w) * H/2 * 16 (row 0 on top),
  * z16 = (z/w + 1) / 2 * 65535, each rounded to nearest. 1/w is kept as a
@@ -53,23 +94,7 @@ static void project(const mr_ctx *ctx, const mr_q16_t c[4], mr_pproj *p)
     p->y_q4 = clamp_u16(mr_sdiv64(((w - (int64_t)c[1]) * H8 + half), w, &r),
                         H8 * 2 > 65535 ? 65535 : H8 * 2);
     p->z16 = clamp_u16(mr_sdiv64((((int64_t)c[2] + w) * 65535 + w), 2 * w, &r), 65535);
-#if MR_SOFT_DIV
-    /* the same quotient in two 32-bit digits: 2^62 = 2^30 2^32, w < 2^31:
-     * v = floor(2^30 / w) 2^32 + floor((2^30 mod w) 2^32 / w), the second
-     * a 64/32 division whose quotient fits 32 bits (remainder < w) */
-    uint32_t uw = (uint32_t)w, r32;
-    uint32_t vh = ((uint32_t)1 << 30) / uw;
-    uint32_t vl = mr_udiv64_32((uint64_t)(((uint32_t)1 << 30) - vh * uw) << 32, uw, &r32);
-    uint64_t v = ((uint64_t)vh << 32) | vl; /* 2^31 .. 2^62 */
-#else
-    uint64_t v = ((uint64_t)1 << 62) / (uint64_t)w; /* 2^31 .. 2^62 */
-#endif
-    /* smallest e with v >> e < 2^16: the bit length of v minus 16 */
-    int e = 48 - __builtin_clzll(v);
-    if (e < 0)
-        e = 0;
-    p->invw_m = (uint16_t)(v >> e);
-    p->invw_e = (uint8_t)e;
+    mr_invw(w, p);
 }
 
 /* mr_mat4_transform with the strides fixed, inlined for the vertex paths:
@@ -89,6 +114,28 @@ static inline __attribute__((always_inline)) void xform4(const mr_mat4 *m,
     }
     for (int row = 0; row < 4; row++)
         out[row] = t[row];
+}
+
+/* mr_mat3_transform (row-major m9) inlined: the same split sums. */
+static inline __attribute__((always_inline)) void xform3(const mr_q16_t m9[9],
+                                                         const mr_q16_t v[3],
+                                                         mr_q16_t out[3])
+{
+    const int32_t v0 = v[0], v1 = v[1], v2 = v[2];
+    /* unrolled by hand: the three rows stay in registers */
+#define MR_X3_ROW(r)                                                             \
+    int64_t p0_##r = mr_smul64(m9[r * 3], v0), p1_##r = mr_smul64(m9[r * 3 + 1], v1); \
+    int64_t p2_##r = mr_smul64(m9[r * 3 + 2], v2);                               \
+    mr_q16_t t##r = mr_sat32((p0_##r >> 16) + (p1_##r >> 16) + (p2_##r >> 16) +  \
+                             (((p0_##r & 0xFFFF) + (p1_##r & 0xFFFF) +            \
+                               (p2_##r & 0xFFFF) + 0x8000) >> 16))
+    MR_X3_ROW(0);
+    MR_X3_ROW(1);
+    MR_X3_ROW(2);
+#undef MR_X3_ROW
+    out[0] = t0;
+    out[1] = t1;
+    out[2] = t2;
 }
 
 /* ------------------------------------------------------------------ */
@@ -152,6 +199,22 @@ static void clip_coords(mr_ctx *ctx, const vref *v, mr_q16_t clip[4])
     ctx->stats.vertices_transformed++;
 }
 
+/* MR_NORMALIZE: n / |n| in Q16 (a zero vector stays zero). */
+static void normalize_q16(mr_q16_t n[3])
+{
+    uint64_t len2 = (uint64_t)((int64_t)n[0] * n[0]) + (uint64_t)((int64_t)n[1] * n[1]) + (uint64_t)((int64_t)n[2] * n[2]);
+    if (len2 > 0) {
+        int sh;
+        mr_q30_t r = mr_rsqrt64((uint64_t)len2, &sh);
+        /* n / |n| with |n|^2 in Q32: 1/|n| = r * 2^(sh-30) * 2^16 */
+        for (int k = 0; k < 3; k++) {
+            int64_t t = (int64_t)n[k] * r; /* Q16 * Q30 */
+            int s = 14 - sh;                /* result in Q16 */
+            n[k] = mr_sat32(s >= 0 ? (t + ((int64_t)1 << s >> 1)) >> s : t << -s);
+        }
+    }
+}
+
 /* The colour of a vertex for a face (0 front, 1 back), Q16 RGBA. */
 static void vertex_color(mr_ctx *ctx, const vref *v, int back, mr_q16_t out[4])
 {
@@ -162,22 +225,12 @@ static void vertex_color(mr_ctx *ctx, const vref *v, int back, mr_q16_t out[4])
             out[k] = col[k] < 0 ? 0 : col[k] > MR_Q16_ONE ? MR_Q16_ONE : col[k];
         return;
     }
-    mr_q16_t eye[4], n[3];
-    xform4(&ctx->st.modelview[ctx->st.mv_top], obj, eye);
-    mr_mat3_transform(ctx->nmat, nrm, n);
-    if (MR_ENABLED(ctx, MR_NORMALIZE)) {
-        uint64_t len2 = (uint64_t)((int64_t)n[0] * n[0]) + (uint64_t)((int64_t)n[1] * n[1]) + (uint64_t)((int64_t)n[2] * n[2]);
-        if (len2 > 0) {
-            int sh;
-            mr_q30_t r = mr_rsqrt64((uint64_t)len2, &sh);
-            /* n / |n| with |n|^2 in Q32: 1/|n| = r * 2^(sh-30) * 2^16 */
-            for (int k = 0; k < 3; k++) {
-                int64_t t = (int64_t)n[k] * r; /* Q16 * Q30 */
-                int s = 14 - sh;                /* result in Q16 */
-                n[k] = mr_sat32(s >= 0 ? (t + ((int64_t)1 << s >> 1)) >> s : t << -s);
-            }
-        }
-    }
+    mr_q16_t eye[4] = {0, 0, 0, MR_Q16_ONE}, n[3];
+    if (mr_light_needs_eye(ctx))
+        xform4(&ctx->st.modelview[ctx->st.mv_top], obj, eye);
+    xform3(ctx->nmat, nrm, n);
+    if (MR_ENABLED(ctx, MR_NORMALIZE))
+        normalize_q16(n);
     ctx->stats.vertices_lit++;
     mr_light_vertex(ctx, eye, n, back, out);
 }
@@ -804,6 +857,306 @@ static void arr_writeback(arr_src *s)
     }
 }
 
+/* What an indexed MR_TRIANGLES draw call reads per vertex and per
+ * triangle, from state that no call inside the draw can change. */
+typedef struct draw_prep {
+    mr_clipprep xp;           /* valid when xp_ok */
+    const mr_q16_t *vptr;     /* vertex array */
+    uint32_t vstride;         /* in mr_q16_t, <= 255 */
+    int64_t W8, H8;           /* viewport width, height * 8 (<= 2^19) */
+    uint16_t xmax, ymax;      /* largest x_q4, y_q4 */
+    uint8_t xp_ok;            /* 3-component vertices, mr_matrix_clip_prep */
+    uint8_t keep_neg, keep_pos; /* face + 1 of a triangle whose window area
+                                   is negative / positive; 0: culled */
+    uint8_t two_side;         /* lit faces apart (bin[1] used) */
+    uint8_t prov_last;        /* provoking vertex is the last */
+    uint32_t rflags;          /* raster_flags() */
+    const mr_q16_t *nptr;     /* normal array, when lit_arr */
+    uint32_t nstride;
+    uint8_t lit_arr;          /* MR_LIGHTING with a normal array */
+    uint8_t need_eye;         /* mr_light_needs_eye() */
+    uint8_t normalize;        /* MR_NORMALIZE */
+    uint8_t light_dir;        /* mr_light_all_directional() */
+    uint8_t area32;           /* xmax, ymax <= 32767: 32-bit window areas */
+} draw_prep;
+
+static unsigned keep_code(const mr_ctx *ctx, int64_t area)
+{
+    int face = facing(ctx, area);
+    return face < 0 || culled(ctx, face) ? 0u : (unsigned)face + 1u;
+}
+
+static void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
+{
+    dp->vptr = ctx->st.vertex_ptr;
+    dp->vstride = ctx->st.vertex_stride;
+    dp->xp_ok = (uint8_t)(ctx->st.vertex_size == 3 && mr_matrix_clip_prep(ctx, &dp->xp));
+    dp->W8 = (int64_t)ctx->tgt.width_px * 8;
+    dp->H8 = (int64_t)ctx->tgt.height_px * 8;
+    dp->xmax = (uint16_t)(dp->W8 * 2 > 65535 ? 65535 : dp->W8 * 2);
+    dp->ymax = (uint16_t)(dp->H8 * 2 > 65535 ? 65535 : dp->H8 * 2);
+    dp->keep_neg = (uint8_t)keep_code(ctx, -1);
+    dp->keep_pos = (uint8_t)keep_code(ctx, 1);
+    dp->two_side = (uint8_t)(MR_ENABLED(ctx, MR_LIGHTING) && ctx->st.two_side);
+    dp->prov_last = ctx->st.provoking != MR_FIRST_VERTEX_CONVENTION;
+    dp->rflags = raster_flags(ctx);
+    dp->nptr = ctx->st.normal_ptr;
+    dp->nstride = ctx->st.normal_stride;
+    dp->lit_arr = (uint8_t)(MR_ENABLED(ctx, MR_LIGHTING) && ctx->st.normal_ptr != NULL);
+    dp->need_eye = (uint8_t)(dp->lit_arr && mr_light_needs_eye(ctx));
+    dp->normalize = (uint8_t)MR_ENABLED(ctx, MR_NORMALIZE);
+    dp->light_dir = (uint8_t)(dp->lit_arr && mr_light_all_directional(ctx));
+    dp->area32 = (uint8_t)(dp->xmax <= 32767 && dp->ymax <= 32767);
+}
+
+/* mr_clip_outcode of (x, y, z, w) passed by value (the values stay in
+ * registers on the caller's common path). */
+static __attribute__((noinline)) uint8_t outcode4(mr_q16_t x, mr_q16_t y, mr_q16_t z,
+                                                  mr_q16_t w)
+{
+    const mr_q16_t c[4] = {x, y, z, w};
+    return mr_clip_outcode(c);
+}
+
+/* cache_miss for 3-component vertices through the prepared matrix: the
+ * same clip coordinates, outcode and projection. */
+static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep *dp,
+                                                   mr_vcache_entry *e, uint16_t index)
+{
+    /* e: the slot of index */
+    mr_q16_t clip[4];
+    mr_matrix_clip_w1(&dp->xp, dp->vptr + (uint32_t)index * dp->vstride, clip);
+    ctx->stats.vertices_transformed++;
+    e->key = (uint16_t)(index + 1u);
+    e->p.bin[0] = e->p.bin[1] = MR_NO_VERT;
+    /* -w <= c <= w as one unsigned compare of c + w against 2w (w > 0;
+     * int64: no wrap); anything else takes the full outcode */
+    int64_t w = clip[3];
+    uint64_t w2 = (uint64_t)(2 * w);
+    if (w > 0 && (uint64_t)(clip[0] + w) <= w2 && (uint64_t)(clip[1] + w) <= w2 &&
+        (uint64_t)(clip[2] + w) <= w2) {
+        e->p.outcode = 0;
+    } else {
+        e->p.outcode = outcode4(clip[0], clip[1], clip[2], clip[3]);
+        if (e->p.outcode != 0)
+            return;
+        w = 1; /* outcode 0 with w <= 0: w = 0 and x = y = z = 0 (project) */
+    }
+    /* project() of an inside point: 0 <= c + w <= 2w and 0 <= w - y <= 2w
+     * bound x_q4 to [0, 2 W8] (floor(w/2) < w), y_q4 to [0, 2 H8] and
+     * z16 to [0, 65535], so only the Q12.4 limit remains to clamp */
+    int64_t r, half = w / 2;
+#if MR_MUL32_ONLY
+    /* c + w and w - y in [0, 2^32 - 2] (w < 2^31), W8, H8 < 2^19 */
+    int64_t px = (int64_t)mr_umul64((uint32_t)(clip[0] + w), (uint32_t)dp->W8);
+    int64_t py = (int64_t)mr_umul64((uint32_t)(w - clip[1]), (uint32_t)dp->H8);
+#else
+    int64_t px = ((int64_t)clip[0] + w) * dp->W8, py = (w - (int64_t)clip[1]) * dp->H8;
+#endif
+    int64_t qx = mr_sdiv64(px + half, w, &r);
+    int64_t qy = mr_sdiv64(py + half, w, &r);
+    e->p.x_q4 = (uint16_t)(qx > dp->xmax ? dp->xmax : qx);
+    e->p.y_q4 = (uint16_t)(qy > dp->ymax ? dp->ymax : qy);
+    e->p.z16 = (uint16_t)mr_sdiv64(((int64_t)clip[2] + w) * 65535 + w, 2 * w, &r);
+    mr_invw(w, &e->p);
+}
+
+static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep *dp,
+                                                    mr_vcache_entry *e, unsigned index,
+                                                    int lface)
+{
+    if (dp->lit_arr) {
+        /* bin_vertex and vertex_color for an array vertex with a normal
+         * array: the same calls on the same values */
+        uint16_t bi = mr_bin_alloc_verts(ctx, 1);
+        if (bi == MR_NO_VERT)
+            return bi;
+        mr_q16_t n[3], col[4];
+        xform3(ctx->nmat, dp->nptr + index * dp->nstride, n);
+        if (dp->normalize)
+            normalize_q16(n);
+        ctx->stats.vertices_lit++;
+        if (dp->light_dir) {
+            mr_light_vertex_dir(ctx, n, lface, col);
+        } else {
+            mr_q16_t eye[4] = {0, 0, 0, MR_Q16_ONE};
+            if (dp->need_eye) {
+                const mr_q16_t *o = dp->vptr + index * dp->vstride;
+                const mr_q16_t obj[4] = {o[0], o[1], o[2], MR_Q16_ONE};
+                xform4(&ctx->st.modelview[ctx->st.mv_top], obj, eye);
+            }
+            mr_light_vertex(ctx, eye, n, lface, col);
+        }
+        mr_bvert *bv = mr_bin_vert(ctx, bi);
+        bv->x_q4 = e->p.x_q4;
+        bv->y_q4 = e->p.y_q4;
+        bv->z16 = e->p.z16;
+        bv->invw_m = e->p.invw_m;
+        bv->invw_e = e->p.invw_e;
+        /* q16_to_u8 of a lit colour (clamped to [0, 1]): v 255 < 2^24 */
+        bv->r = (uint8_t)(((uint32_t)col[0] * 255u + 0x8000u) >> 16);
+        bv->g = (uint8_t)(((uint32_t)col[1] * 255u + 0x8000u) >> 16);
+        bv->b = (uint8_t)(((uint32_t)col[2] * 255u + 0x8000u) >> 16);
+        e->p.bin[lface] = bi;
+        return bi;
+    }
+    vref v;
+    v.p = &e->p;
+    v.pv = NULL;
+    v.index = (uint16_t)index;
+    return bin_vertex(ctx, &v, lface);
+}
+
+MR_HOT uint16_t bin_vertex_fast(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e,
+                                unsigned index, int lface)
+{
+    uint16_t b = e->p.bin[lface];
+    return b != MR_NO_VERT ? b : bin_entry(ctx, dp, e, index, lface);
+}
+
+/* tri() on three cache entries in place. */
+static __attribute__((noinline)) void tri_entries(mr_ctx *ctx, mr_vcache_entry *e0,
+                                                  mr_vcache_entry *e1, mr_vcache_entry *e2,
+                                                  unsigned x0, unsigned x1, unsigned x2)
+{
+    vref va, vb, vc;
+    va.pv = vb.pv = vc.pv = NULL;
+    va.index = (uint16_t)x0;
+    vb.index = (uint16_t)x1;
+    vc.index = (uint16_t)x2;
+    va.p = &e0->p;
+    vb.p = &e1->p;
+    vc.p = &e2->p;
+    tri(ctx, &va, &vb, &vc);
+}
+
+/* tri() for three cached vertices in place (no MR_CFG_PHONG shading):
+ * the same tests in the same order, the state read from dp. Returns 1
+ * (nothing done) for a clipped triangle with two equal indices, which
+ * takes the copies as before; else 0. */
+MR_HOT int tri_fast(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e0,
+                    mr_vcache_entry *e1, mr_vcache_entry *e2, unsigned x0, unsigned x1,
+                    unsigned x2)
+{
+    const mr_pproj *pa = &e0->p, *pb = &e1->p, *pc = &e2->p;
+    if (pa->outcode | pb->outcode | pc->outcode) {
+        if (x0 == x1 || x1 == x2 || x0 == x2)
+            return 1;
+        tri_entries(ctx, e0, e1, e2, x0, x1, x2);
+        return 0;
+    }
+    ctx->stats.prims_in++;
+    int64_t area;
+#if MR_MUL32_ONLY
+    if (dp->area32) {
+        /* coordinates in [0, 32767]: |d| <= 32767, each product < 2^30,
+         * their difference < 2^31 */
+        int32_t ax = pa->x_q4, ay = pa->y_q4;
+        area = ((int32_t)pb->x_q4 - ax) * ((int32_t)pc->y_q4 - ay) -
+               ((int32_t)pc->x_q4 - ax) * ((int32_t)pb->y_q4 - ay);
+    } else
+#endif
+    {
+        int64_t ax = pa->x_q4, ay = pa->y_q4;
+        area = ((int64_t)pb->x_q4 - ax) * ((int64_t)pc->y_q4 - ay) -
+               ((int64_t)pc->x_q4 - ax) * ((int64_t)pb->y_q4 - ay);
+    }
+    unsigned keep = area < 0 ? dp->keep_neg : area > 0 ? dp->keep_pos : 0u;
+    if (keep == 0)
+        return 0;
+    int ymin = pa->y_q4, ymax = pa->y_q4;
+    if (pb->y_q4 < ymin) ymin = pb->y_q4;
+    if (pb->y_q4 > ymax) ymax = pb->y_q4;
+    if (pc->y_q4 < ymin) ymin = pc->y_q4;
+    if (pc->y_q4 > ymax) ymax = pc->y_q4;
+    if (!in_pass(ctx, ymin, ymax))
+        return 0;
+    int lface = dp->two_side ? (int)keep - 1 : 0;
+    uint16_t ia = bin_vertex_fast(ctx, dp, e0, x0, lface);
+    uint16_t ib = bin_vertex_fast(ctx, dp, e1, x1, lface);
+    uint16_t ic = bin_vertex_fast(ctx, dp, e2, x2, lface);
+    if (ia == MR_NO_VERT || ib == MR_NO_VERT || ic == MR_NO_VERT)
+        return 0;
+    /* mr_bin_state's own test first: no call while the flags stay */
+    if (ctx->raster_flags != dp->rflags && mr_bin_state(ctx, dp->rflags) != 0)
+        return 0;
+    if (dp->prov_last)
+        (void)mr_bin_push(ctx, MR_BK_TRI, ia, ib, ic);
+    else /* rotate so that the provoking vertex is stored last */
+        (void)mr_bin_push(ctx, MR_BK_TRI, ib, ic, ia);
+    return 0;
+}
+
+/* Triangle i / 3 through the private copies (assemble, write-back). */
+static __attribute__((noinline)) void tri_copies(mr_ctx *ctx, arr_src *s, unsigned i)
+{
+    for (unsigned j = i; j < i + 3u; j++) {
+        assemble(ctx, MR_TRIANGLES, j, arr_get, s);
+        arr_writeback(s);
+    }
+}
+
+/* The MR_TRIANGLES loop of draw_indexed with dp (3-component vertices,
+ * no Phong). Three indices in three different cache slots use the
+ * entries in place (fetching one cannot evict another, and the bin
+ * indices that tri() stores are the ones the write-back would have
+ * stored); others take the private copies. Three hits name three
+ * different slots unless two indices are equal: such a triangle has zero
+ * window area when unclipped (the same x_q4, y_q4) and is rejected the
+ * same way in place; tri_fast sends it to the copies when clipped.
+ * Returns the number of indices used. */
+/* Triangle i / 3 = (x0, x1, x2) of tris_fast; p: its indices in
+ * s->indices (i = p - s->indices, computed on the copies' path only), or
+ * NULL (array draws: i given). */
+MR_HOT void tri_at(mr_ctx *ctx, const draw_prep *dp, arr_src *s, const uint16_t *p,
+                   unsigned i, unsigned x0, unsigned x1, unsigned x2)
+{
+    const unsigned m = MR_VCACHE_SIZE - 1u;
+    mr_vcache_entry *vc = ctx->vcache;
+    mr_vcache_entry *e0 = &vc[x0 & m], *e1 = &vc[x1 & m], *e2 = &vc[x2 & m];
+    int h0 = e0->key == (uint16_t)(x0 + 1u), h1 = e1->key == (uint16_t)(x1 + 1u);
+    int h2 = e2->key == (uint16_t)(x2 + 1u);
+    if (!(h0 & h1 & h2)) {
+        if (e0 == e1 || e1 == e2 || e0 == e2) {
+            tri_copies(ctx, s, p ? (unsigned)(p - s->indices) : i);
+            return;
+        }
+        /* in place: cache_miss_w1 fills the slot it is given */
+        if (!h0)
+            cache_miss_w1(ctx, dp, e0, (uint16_t)x0);
+        if (!h1)
+            cache_miss_w1(ctx, dp, e1, (uint16_t)x1);
+        if (!h2)
+            cache_miss_w1(ctx, dp, e2, (uint16_t)x2);
+    }
+    if (tri_fast(ctx, dp, e0, e1, e2, x0, x1, x2) != 0)
+        tri_copies(ctx, s, p ? (unsigned)(p - s->indices) : i);
+}
+
+static __attribute__((noinline)) unsigned tris_fast(mr_ctx *ctx, const draw_prep *dp,
+                                                    arr_src *s, unsigned count,
+                                                    const uint16_t *idx, unsigned first)
+{
+    const unsigned n = count - count % 3u;
+#if defined(__OPTIMIZE_SIZE__)
+    for (unsigned i = 0; i < n; i += 3u) {
+        if (idx)
+            tri_at(ctx, dp, s, NULL, i, idx[i], idx[i + 1u], idx[i + 2u]);
+        else
+            tri_at(ctx, dp, s, NULL, i, first + i, first + i + 1u, first + i + 2u);
+    }
+#else
+    if (idx) {
+        for (const uint16_t *p = idx, *end = idx + n; p != end; p += 3)
+            tri_at(ctx, dp, s, p, 0u, p[0], p[1], p[2]);
+    } else {
+        for (unsigned i = 0; i < n; i += 3u)
+            tri_at(ctx, dp, s, NULL, i, first + i, first + i + 1u, first + i + 2u);
+    }
+#endif
+    return n;
+}
+
 static void draw_indexed(mr_ctx *ctx, int mode, unsigned count, const uint16_t *idx,
                          unsigned first)
 {
@@ -825,10 +1178,18 @@ static void draw_indexed(mr_ctx *ctx, int mode, unsigned count, const uint16_t *
         const unsigned n = ctx->st.vertex_count;
         int bad = 0;
         if (idx) {
+            /* branch-free: idx + (2^16 - n) < 2^17 has bit 16 set exactly
+             * when idx >= n (n <= 65535) */
+            const uint32_t c = 0x10000u - n;
+            uint32_t a0 = 0, a1 = 0;
             unsigned i = 0;
-            while (i < count && idx[i] < n)
-                i++;
-            bad = i < count;
+            for (; i + 2u <= count; i += 2u) {
+                a0 |= idx[i] + c;
+                a1 |= idx[i + 1u] + c;
+            }
+            if (i < count)
+                a0 |= idx[i] + c;
+            bad = ((a0 | a1) & 0x10000u) != 0;
         } else {
             bad = count > 0 && first + count - 1u >= n; /* the largest index */
         }
@@ -851,28 +1212,40 @@ static void draw_indexed(mr_ctx *ctx, int mode, unsigned count, const uint16_t *
         /* Independent triangles whose three indices sit in three different
          * cache slots use the entries in place (no copies, no write-back):
          * fetching one cannot evict another, and the bin indices that
-         * tri() stores are the ones the write-back would have stored. */
+         * tri() stores are the ones the write-back would have stored
+         * (tris_fast: the same with the prepared state). */
         const unsigned m = MR_VCACHE_SIZE - 1u;
-        for (; i + 3u <= count; i += 3u) {
-            unsigned x0 = idx ? idx[i] : first + i;
-            unsigned x1 = idx ? idx[i + 1u] : first + i + 1u;
-            unsigned x2 = idx ? idx[i + 2u] : first + i + 2u;
-            if ((x0 & m) == (x1 & m) || (x1 & m) == (x2 & m) || (x0 & m) == (x2 & m)) {
-                for (unsigned j = i; j < i + 3u; j++) {
-                    assemble(ctx, mode, j, arr_get, &s);
-                    arr_writeback(&s);
+        int fast = 0;
+#if MR_GEOM_FAST
+        draw_prep dp;
+        draw_prep_init(ctx, &dp);
+        fast = dp.xp_ok;
+#if MR_CFG_PHONG
+        if (mr_phong_on(ctx))
+            fast = 0;
+#endif
+        if (fast)
+            i = tris_fast(ctx, &dp, &s, count, idx, first);
+#endif
+        if (!fast) {
+            for (; i + 3u <= count; i += 3u) {
+                unsigned x0 = idx ? idx[i] : first + i;
+                unsigned x1 = idx ? idx[i + 1u] : first + i + 1u;
+                unsigned x2 = idx ? idx[i + 2u] : first + i + 2u;
+                if ((x0 & m) == (x1 & m) || (x1 & m) == (x2 & m) || (x0 & m) == (x2 & m)) {
+                    tri_copies(ctx, &s, i);
+                    continue;
                 }
-                continue;
+                vref va, vb, vc;
+                va.pv = vb.pv = vc.pv = NULL;
+                va.index = (uint16_t)x0;
+                vb.index = (uint16_t)x1;
+                vc.index = (uint16_t)x2;
+                va.p = &cache_get(ctx, (uint16_t)x0)->p;
+                vb.p = &cache_get(ctx, (uint16_t)x1)->p;
+                vc.p = &cache_get(ctx, (uint16_t)x2)->p;
+                tri(ctx, &va, &vb, &vc);
             }
-            vref va, vb, vc;
-            va.p = &cache_get(ctx, (uint16_t)x0)->p;
-            vb.p = &cache_get(ctx, (uint16_t)x1)->p;
-            vc.p = &cache_get(ctx, (uint16_t)x2)->p;
-            va.pv = vb.pv = vc.pv = NULL;
-            va.index = (uint16_t)x0;
-            vb.index = (uint16_t)x1;
-            vc.index = (uint16_t)x2;
-            tri(ctx, &va, &vb, &vc);
         }
     }
     /* The first vertex is kept for fans and loops; its private copy keeps

@@ -54,11 +54,38 @@ static inline int64_t mr_smul64(int32_t a, int32_t b)
         hi -= ua;
     return (int64_t)(((uint64_t)hi << 32) | lo);
 }
+/* The exact 64-bit product of two uint32 values (the same four 16x16
+ * products, no sign corrections). */
+static inline uint64_t mr_umul64(uint32_t a, uint32_t b)
+{
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t ll = al * bl, hh = ah * bh;
+    uint32_t mid = al * bh + (ll >> 16);
+    uint32_t mid2 = ah * bl + (mid & 0xFFFFu);
+    uint32_t lo = (mid2 << 16) | (ll & 0xFFFFu);
+    uint32_t hi = hh + (mid >> 16) + (mid2 >> 16);
+    return ((uint64_t)hi << 32) | lo;
+}
 #else
 static inline int64_t mr_smul64(int32_t a, int32_t b)
 {
     return (int64_t)a * b;
 }
+static inline uint64_t mr_umul64(uint32_t a, uint32_t b)
+{
+    return (uint64_t)a * b;
+}
+#endif
+
+/* MR_MUL32_ONLY: the target's multiplier gives 32-bit products only
+ * (Armv6-M, Armv8-M Baseline): code that can prove its products fit 32
+ * bits picks a 32-bit path there. */
+#ifndef MR_MUL32_ONLY
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#define MR_MUL32_ONLY 1
+#else
+#define MR_MUL32_ONLY 0
+#endif
 #endif
 
 /* MR_SOFT_DIV: the target has no hardware divide (Armv6-M: Cortex-M0/M0+),
@@ -126,6 +153,40 @@ void mr_matrix_update(mr_ctx *ctx);
  * Error: 0.5 LSB of rounding plus 2^-31 relative of each term
  * |(P * MV)[r][j] * obj[j]|. */
 void mr_matrix_clip(const mr_ctx *ctx, const mr_q16_t obj[4], mr_q16_t clip[4]);
+/* mr_matrix_clip prepared for vertices with w = 1 (3-component arrays),
+ * once per draw call: the w column's term of each row, (m * 2^16) >> sh,
+ * is the same for every vertex and is folded, with the row's rounding
+ * bias 2^(f-1), into k[r]. Rows whose result exponent f is negative (a
+ * product matrix element >= 2^31 of a clip unit) have no such form: then
+ * mr_matrix_clip_prep returns 0 and the caller uses mr_matrix_clip. */
+typedef struct mr_clipprep {
+    int32_t m[4][3];   /* [row][x, y, z] mantissas, 0 for a dropped term */
+    uint8_t sh[4][3];  /* their shifts, 2..61 (0 with m = 0) */
+    uint8_t f[4];      /* result shifts, 0..62 */
+    int64_t k[4];      /* |k| < 2^60 + 2^61 */
+} mr_clipprep;
+int mr_matrix_clip_prep(const mr_ctx *ctx, mr_clipprep *xp);
+/* mr_matrix_clip(ctx, {obj[0], obj[1], obj[2], 2^16}, clip), the same
+ * integers: three terms < 2^60 each plus |k| < 2^60 + 2^61 stay below
+ * 2^63 (the bounds of mr_matrix_clip). */
+static inline __attribute__((always_inline)) void
+mr_matrix_clip_w1(const mr_clipprep *xp, const mr_q16_t obj[3], mr_q16_t clip[4])
+{
+    const int32_t o0 = obj[0], o1 = obj[1], o2 = obj[2];
+    /* unrolled by hand: the four rows stay in registers */
+#define MR_CW1_ROW(r)                                                        \
+    mr_sat32(((mr_smul64(xp->m[r][0], o0) >> xp->sh[r][0]) +                 \
+              (mr_smul64(xp->m[r][1], o1) >> xp->sh[r][1]) +                 \
+              (mr_smul64(xp->m[r][2], o2) >> xp->sh[r][2]) + xp->k[r]) >>     \
+             xp->f[r])
+    mr_q16_t c0 = MR_CW1_ROW(0), c1 = MR_CW1_ROW(1), c2 = MR_CW1_ROW(2);
+    mr_q16_t c3 = MR_CW1_ROW(3);
+#undef MR_CW1_ROW
+    clip[0] = c0;
+    clip[1] = c1;
+    clip[2] = c2;
+    clip[3] = c3;
+}
 /* Reset stacks to identity (called by mr_init). */
 void mr_matrix_init(mr_state *st);
 #define MR_DIRTY_MVP 1u
@@ -143,6 +204,16 @@ void mr_light_init(mr_state *st);
  * each clamped to [0, 1]; alpha = material diffuse alpha. */
 void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
                      const mr_q16_t n[3], int back, mr_q16_t out[4]);
+/* 0 when mr_light_vertex reads nothing of `eye` with the current state
+ * (every enabled light directional, infinite viewer): the caller may then
+ * pass any eye position. */
+int mr_light_needs_eye(const mr_ctx *ctx);
+/* 1 when every enabled light is directional without a spot cutoff and
+ * the viewer is infinite: then mr_light_vertex_dir(ctx, n, back, out) gives
+ * mr_light_vertex's colour (it needs no eye position). */
+int mr_light_all_directional(const mr_ctx *ctx);
+void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n[3], int back,
+                         mr_q16_t out[4]);
 
 /* ------------------------------------------------------------------ */
 /* Clipping (mr_clip.c)                                                 */

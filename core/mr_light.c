@@ -61,7 +61,7 @@ static inline int32_t mr__rsh_sat(int64_t v, int s)
 
 static inline int64_t mr__dot3(const int32_t a[3], const int32_t b[3])
 {
-    return (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
+    return mr_smul64(a[0], b[0]) + mr_smul64(a[1], b[1]) + mr_smul64(a[2], b[2]);
 }
 
 /* a * 2^sh for a 64-bit a, rounded, saturated to int32. */
@@ -361,6 +361,14 @@ static int mr__light_index(int light)
     return -1;
 }
 
+/* Derived state (prod, scene, vp, half_inf, spot_unit, flags, att_const,
+ * spot_cos_cutoff) is a function of the stored inputs alone, so a setter
+ * given the value already stored leaves everything as it is. */
+static int mr__same4(const mr_q16_t a[4], const mr_q16_t b[4])
+{
+    return ((a[0] ^ b[0]) | (a[1] ^ b[1]) | (a[2] ^ b[2]) | (a[3] ^ b[3])) == 0;
+}
+
 static void mr__copy4(mr_q16_t d[4], const mr_q16_t s[4])
 {
     d[0] = s[0];
@@ -391,15 +399,23 @@ void mr_lightv(mr_ctx *ctx, int light, int pname, const mr_q16_t *v)
     case MR_DIFFUSE:
     case MR_SPECULAR: {
         int term = pname - MR_AMBIENT;
-        mr__copy4(term == 0 ? l->ambient : term == 1 ? l->diffuse : l->specular, v);
+        mr_q16_t *dst = term == 0 ? l->ambient : term == 1 ? l->diffuse : l->specular;
+        if (mr__same4(dst, v))
+            return;
+        mr__copy4(dst, v);
         for (f = 0; f < 2; f++)
             mr__update_prod(st, li, f, term);
         return;
     }
-    case MR_POSITION:
-        mr_mat4_transform(mv, v, l->position);
+    case MR_POSITION: {
+        mr_q16_t p4[4];
+        mr_mat4_transform(mv, v, p4);
+        if (mr__same4(p4, l->position))
+            return;
+        mr__copy4(l->position, p4);
         mr__update_position(l);
         return;
+    }
     case MR_SPOT_DIRECTION: {
         /* The upper 3x3 of the modelview, as GL: transform (d, 0). */
         mr_q16_t d4[4], e4[4];
@@ -408,6 +424,8 @@ void mr_lightv(mr_ctx *ctx, int light, int pname, const mr_q16_t *v)
         d4[2] = v[2];
         d4[3] = 0;
         mr_mat4_transform(mv, d4, e4);
+        if (((e4[0] ^ l->spot_dir[0]) | (e4[1] ^ l->spot_dir[1]) | (e4[2] ^ l->spot_dir[2])) == 0)
+            return;
         l->spot_dir[0] = e4[0];
         l->spot_dir[1] = e4[1];
         l->spot_dir[2] = e4[2];
@@ -426,6 +444,8 @@ void mr_lightv(mr_ctx *ctx, int light, int pname, const mr_q16_t *v)
             mr_set_error(ctx, MR_E_INVALID_VALUE);
             return;
         }
+        if (l->spot_cutoff == v[0])
+            return;
         l->spot_cutoff = v[0];
         mr__update_cutoff(l);
         return;
@@ -436,6 +456,8 @@ void mr_lightv(mr_ctx *ctx, int light, int pname, const mr_q16_t *v)
             mr_set_error(ctx, MR_E_INVALID_VALUE);
             return;
         }
+        if (l->atten[pname - MR_CONSTANT_ATTENUATION] == v[0])
+            return;
         l->atten[pname - MR_CONSTANT_ATTENUATION] = v[0];
         mr__update_atten(l);
         return;
@@ -474,6 +496,8 @@ void mr_light_modelv(mr_ctx *ctx, int pname, const mr_q16_t *v)
     MR_ASSERT(v != NULL);
     switch (pname) {
     case MR_LIGHT_MODEL_AMBIENT:
+        if (mr__same4(st->model_ambient, v))
+            return;
         mr__copy4(st->model_ambient, v);
         mr__update_scene(st, 0);
         mr__update_scene(st, 1);
@@ -540,6 +564,11 @@ void mr_materialv(mr_ctx *ctx, int face, int pname, const mr_q16_t *v)
     }
     for (f = f0; f <= f1; f++) {
         mr_material_state *m = &st->material[f];
+        const mr_q16_t *cur = pname == MR_AMBIENT ? m->ambient
+                              : pname == MR_SPECULAR ? m->specular
+                              : pname == MR_EMISSION ? m->emission : m->diffuse;
+        if (mr__same4(cur, v) && (pname != MR_AMBIENT_AND_DIFFUSE || mr__same4(m->ambient, v)))
+            continue;
         if (pname == MR_AMBIENT || pname == MR_AMBIENT_AND_DIFFUSE)
             mr__copy4(m->ambient, v);
         if (pname == MR_DIFFUSE || pname == MR_AMBIENT_AND_DIFFUSE)
@@ -579,6 +608,99 @@ static void mr__dehomog(const mr_q16_t eye[4], int32_t V[3])
     V[0] = mr_div_q16(eye[0], eye[3]);
     V[1] = mr_div_q16(eye[1], eye[3]);
     V[2] = mr_div_q16(eye[2], eye[3]);
+}
+
+/* eye is read for positional lights (vertex to light vector, attenuation)
+ * and for the local viewer (vertex to eye vector) only. */
+int mr_light_needs_eye(const mr_ctx *ctx)
+{
+    const mr_state *st = &ctx->st;
+    unsigned mask = (unsigned)(st->enables >> MR_LIGHT0) & ((1u << MR_MAX_LIGHTS) - 1u);
+    if (st->local_viewer)
+        return 1;
+    for (int i = 0; mask != 0; i++, mask >>= 1)
+        if ((mask & 1u) && (st->light[i].flags & MR_LF_POS))
+            return 1;
+    return 0;
+}
+
+int mr_light_all_directional(const mr_ctx *ctx)
+{
+    const mr_state *st = &ctx->st;
+    unsigned mask = (unsigned)(st->enables >> MR_LIGHT0) & ((1u << MR_MAX_LIGHTS) - 1u);
+    if (st->local_viewer)
+        return 0;
+    for (int i = 0; mask != 0; i++, mask >>= 1)
+        if ((mask & 1u) && (st->light[i].flags & (MR_LF_POS | MR_LF_SPOT)))
+            return 0;
+    return 1;
+}
+
+/* mr_light_vertex with every enabled light directional without a spot
+ * and the infinite viewer: its loop with l = vp, h = half_inf and the
+ * weight w = 1 (attenuation applies to positional lights only). */
+void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
+                         mr_q16_t out[4])
+{
+    const mr_state *st = &ctx->st;
+    const int face = back ? 1 : 0;
+    const mr_material_state *mat = &st->material[face];
+    const mr_q16_t shin = mat->shininess;
+    unsigned mask = (unsigned)(st->enables >> MR_LIGHT0) & ((1u << MR_MAX_LIGHTS) - 1u);
+    int32_t n[3];
+    int64_t acc0, acc1, acc2; /* Q32 */
+
+    if (back) {
+        n[0] = mr__neg_sat(n_in[0]);
+        n[1] = mr__neg_sat(n_in[1]);
+        n[2] = mr__neg_sat(n_in[2]);
+    } else {
+        n[0] = n_in[0];
+        n[1] = n_in[1];
+        n[2] = n_in[2];
+    }
+    acc0 = (int64_t)mat->scene[0] * 65536;
+    acc1 = (int64_t)mat->scene[1] * 65536;
+    acc2 = (int64_t)mat->scene[2] * 65536;
+    for (const mr_light_state *L = st->light; mask != 0; L++, mask >>= 1) {
+        const mr_q16_t *pr;
+        int64_t nl, nh;
+        mr_q16_t k;
+        if ((mask & 1u) == 0)
+            continue;
+        pr = &L->prod[face][0][0];
+        acc0 += (int64_t)pr[0] * 65536;
+        acc1 += (int64_t)pr[1] * 65536;
+        acc2 += (int64_t)pr[2] * 65536;
+        nl = mr__dot3(n, L->vp);
+        if (nl <= 0)
+            continue;
+        k = mr__rsh_sat(nl, 30);
+        acc0 += mr_smul64(k, pr[3]);
+        acc1 += mr_smul64(k, pr[4]);
+        acc2 += mr_smul64(k, pr[5]);
+        if ((L->spec_on & (1u << face)) == 0)
+            continue;
+        if (shin == 0) {
+            k = MR_Q16_ONE; /* 0^0 = 1, as GL */
+        } else {
+            nh = mr__dot3(n, L->half_inf);
+            if (nh <= 0)
+                continue;
+            k = mr__rsh_sat(nh, 30);
+            if (k <= MR_Q16_ONE)
+                k = mr_pow_unit_q16(k, shin);
+            else
+                k = mr__spec_big(k, shin, MR_Q16_ONE, 0, 0);
+        }
+        acc0 += mr_smul64(k, pr[6]);
+        acc1 += mr_smul64(k, pr[7]);
+        acc2 += mr_smul64(k, pr[8]);
+    }
+    out[0] = mr__clamp01(mr__rsh_sat(acc0, 16));
+    out[1] = mr__clamp01(mr__rsh_sat(acc1, 16));
+    out[2] = mr__clamp01(mr__rsh_sat(acc2, 16));
+    out[3] = mr__clamp01(mat->diffuse[3]);
 }
 
 void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],

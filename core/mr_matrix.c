@@ -482,6 +482,26 @@ void mr_matrix_clip(const mr_ctx *ctx, const mr_q16_t obj[4], mr_q16_t clip[4])
         clip[r] = t[r];
 }
 
+int mr_matrix_clip_prep(const mr_ctx *ctx, mr_clipprep *xp)
+{
+    const mr_clipmat *c = &ctx->mvp;
+    for (int r = 0; r < 4; r++) {
+        int f = c->f[r];
+        if (f < 0)
+            return 0;
+        for (int j = 0; j < 3; j++) {
+            xp->m[r][j] = c->m[j * 4 + r];
+            xp->sh[r][j] = c->sh[j * 4 + r];
+        }
+        xp->f[r] = (uint8_t)f;
+        /* the w term of mr_matrix_clip with w = 2^16, and f > 0's
+         * half-LSB bias (f <= 62) */
+        xp->k[r] = (mr_smul64(c->m[12 + r], MR_Q16_ONE) >> c->sh[12 + r]) +
+                   (f > 0 ? (int64_t)1 << (f - 1) : 0);
+    }
+    return 1;
+}
+
 void mr_matrix_init(mr_state *st)
 {
     int i;
