@@ -26,59 +26,6 @@
 #include "mr_fixed.h"
 #include "mr_internal.h"
 
-#if MR_SOFT_DIV
-/* Restoring division, one quotient bit per step: (h:l) shifts left as one
- * 64-bit value and the quotient bits enter l from the bottom (after 32
- * steps l is the quotient). The remainder h stays below d, so (carry:h) <
- * 2 d and h - d is exact modulo 2^32; for d < 2^31 the carry is always 0.
- * Leading zero bytes of the quotient (the partial remainder still below d
- * after 8 more shifts) are skipped 8 bits at a time. */
-uint32_t mr_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
-{
-    uint32_t h = (uint32_t)(n >> 32), l = (uint32_t)n;
-    int i = 32;
-    while (i > 0 && h < 0x1000000u && ((h << 8) | (l >> 24)) < d) {
-        h = (h << 8) | (l >> 24);
-        l <<= 8;
-        i -= 8;
-    }
-    if (d < 0x80000000u) {
-#define MR_UDIV_BIT                                                           \
-    do {                                                                      \
-        h = (h << 1) | (l >> 31);                                             \
-        l <<= 1;                                                              \
-        if (h >= d) {                                                         \
-            h -= d;                                                           \
-            l |= 1u;                                                          \
-        }                                                                     \
-    } while (0)
-        for (; i > 0; i -= 8) { /* i is 8, 16, 24 or 32 */
-            MR_UDIV_BIT;
-            MR_UDIV_BIT;
-            MR_UDIV_BIT;
-            MR_UDIV_BIT;
-            MR_UDIV_BIT;
-            MR_UDIV_BIT;
-            MR_UDIV_BIT;
-            MR_UDIV_BIT;
-        }
-#undef MR_UDIV_BIT
-    } else {
-        for (; i > 0; i--) {
-            uint32_t c = h >> 31;
-            h = (h << 1) | (l >> 31);
-            l <<= 1;
-            if (c || h >= d) {
-                h -= d;
-                l |= 1u;
-            }
-        }
-    }
-    *rem = h;
-    return l;
-}
-#endif
-
 /* ---------------------------------------------------------------- */
 /* helpers                                                            */
 /* ---------------------------------------------------------------- */

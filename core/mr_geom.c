@@ -52,26 +52,26 @@ static uint16_t clamp_u16(int64_t v, int64_t hi)
     return (uint16_t)(v < 0 ? 0 : v > hi ? hi : v);
 }
 
-/* 1/w of project() for 1 <= w < 2^31 into p->invw_m, p->invw_e. */
-static inline __attribute__((always_inline)) void mr_invw(int64_t w, mr_pproj *p)
+/* 1/w of project() for 1 <= w < 2^31 into p->invw_m, p->invw_e; dw is w
+ * prepared by mr_divisor_prep (used only without a hardware divide). */
+static inline __attribute__((always_inline)) void mr_invw(int64_t w, const mr_divisor *dw,
+                                                          mr_pproj *p)
 {
 #if MR_SOFT_DIV
-    /* the same quotient in two 32-bit digits: 2^62 = 2^30 2^32, w < 2^31:
-     * v = floor(2^30 / w) 2^32 + floor((2^30 mod w) 2^32 / w), the second
-     * a 64/32 division whose quotient fits 32 bits (remainder < w) */
-    uint32_t uw = (uint32_t)w, r32;
-    uint32_t vh = ((uint32_t)1 << 30) / uw;
-    uint32_t vl = mr_udiv64_32((uint64_t)(((uint32_t)1 << 30) - vh * uw) << 32, uw, &r32);
-    uint64_t v = ((uint64_t)vh << 32) | vl; /* 2^31 .. 2^62 */
+    /* the same mantissa and exponent without the 62-bit quotient
+     * (mr_invw_soft, checked against it for every w < 2^31) */
+    (void)w;
+    mr_invw_soft(dw, &p->invw_m, &p->invw_e);
 #else
+    (void)dw;
     uint64_t v = ((uint64_t)1 << 62) / (uint64_t)w; /* 2^31 .. 2^62 */
-#endif
     /* smallest e with v >> e < 2^16: the bit length of v minus 16 */
     int e = 48 - __builtin_clzll(v);
     if (e < 0)
         e = 0;
     p->invw_m = (uint16_t)(v >> e);
     p->invw_e = (uint8_t)e;
+#endif
 }
 
 /* Viewport transform of an inside clip-space point (w > 0):
@@ -88,13 +88,16 @@ static void project(const mr_ctx *ctx, const mr_q16_t c[4], mr_pproj *p)
     int64_t half = w / 2;
     /* A 4096 px frame's far edge (65536) does not fit Q12.4: it becomes
      * 4095.9375, which leaves the coverage of every pixel centre unchanged. */
-    int64_t r; /* mr_sdiv64: the C quotient (fast without a hardware divide) */
-    p->x_q4 = clamp_u16(mr_sdiv64((((int64_t)c[0] + w) * W8 + half), w, &r),
+    /* mr_sdiv64_by: the C quotient (fast without a hardware divide, w
+     * prepared once) */
+    int64_t r;
+    mr_divisor dw = mr_divisor_prep(w), d2w = mr_divisor_x2(&dw);
+    p->x_q4 = clamp_u16(mr_sdiv64_by(&dw, (((int64_t)c[0] + w) * W8 + half), w, &r),
                         W8 * 2 > 65535 ? 65535 : W8 * 2);
-    p->y_q4 = clamp_u16(mr_sdiv64(((w - (int64_t)c[1]) * H8 + half), w, &r),
+    p->y_q4 = clamp_u16(mr_sdiv64_by(&dw, ((w - (int64_t)c[1]) * H8 + half), w, &r),
                         H8 * 2 > 65535 ? 65535 : H8 * 2);
-    p->z16 = clamp_u16(mr_sdiv64((((int64_t)c[2] + w) * 65535 + w), 2 * w, &r), 65535);
-    mr_invw(w, p);
+    p->z16 = clamp_u16(mr_sdiv64_by(&d2w, (((int64_t)c[2] + w) * 65535 + w), 2 * w, &r), 65535);
+    mr_invw(w, &dw, p);
 }
 
 /* mr_mat4_transform with the strides fixed, inlined for the vertex paths:
@@ -106,8 +109,8 @@ static inline __attribute__((always_inline)) void xform4(const mr_mat4 *m,
 {
     mr_q16_t t[4];
     for (int row = 0; row < 4; row++) {
-        int64_t p0 = (int64_t)m->m[row] * v[0], p1 = (int64_t)m->m[4 + row] * v[1];
-        int64_t p2 = (int64_t)m->m[8 + row] * v[2], p3 = (int64_t)m->m[12 + row] * v[3];
+        int64_t p0 = mr_smul64(m->m[row], v[0]), p1 = mr_smul64(m->m[4 + row], v[1]);
+        int64_t p2 = mr_smul64(m->m[8 + row], v[2]), p3 = mr_smul64(m->m[12 + row], v[3]);
         int64_t hi = (p0 >> 16) + (p1 >> 16) + (p2 >> 16) + (p3 >> 16);
         int64_t lo = (p0 & 0xFFFF) + (p1 & 0xFFFF) + (p2 & 0xFFFF) + (p3 & 0xFFFF);
         t[row] = mr_sat32(hi + ((lo + 0x8000) >> 16));
@@ -445,8 +448,9 @@ static void tri(mr_ctx *ctx, const vref *a, const vref *b, const vref *c)
         return;
     }
     int64_t ax = a->p->x_q4, ay = a->p->y_q4;
-    int64_t area = ((int64_t)b->p->x_q4 - ax) * ((int64_t)c->p->y_q4 - ay) -
-                   ((int64_t)c->p->x_q4 - ax) * ((int64_t)b->p->y_q4 - ay);
+    /* differences of 16-bit coordinates: int32 factors */
+    int64_t area = mr_smul64_fit((int64_t)b->p->x_q4 - ax, (int64_t)c->p->y_q4 - ay) -
+                   mr_smul64_fit((int64_t)c->p->x_q4 - ax, (int64_t)b->p->y_q4 - ay);
     int face = facing(ctx, area);
     if (face < 0 || culled(ctx, face))
         return;
@@ -953,12 +957,14 @@ static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep
 #else
     int64_t px = ((int64_t)clip[0] + w) * dp->W8, py = (w - (int64_t)clip[1]) * dp->H8;
 #endif
-    int64_t qx = mr_sdiv64(px + half, w, &r);
-    int64_t qy = mr_sdiv64(py + half, w, &r);
+    /* one prepared divisor for the four quotients (project()) */
+    mr_divisor dw = mr_divisor_prep(w), d2w = mr_divisor_x2(&dw);
+    int64_t qx = mr_sdiv64_by(&dw, px + half, w, &r);
+    int64_t qy = mr_sdiv64_by(&dw, py + half, w, &r);
     e->p.x_q4 = (uint16_t)(qx > dp->xmax ? dp->xmax : qx);
     e->p.y_q4 = (uint16_t)(qy > dp->ymax ? dp->ymax : qy);
-    e->p.z16 = (uint16_t)mr_sdiv64(((int64_t)clip[2] + w) * 65535 + w, 2 * w, &r);
-    mr_invw(w, &e->p);
+    e->p.z16 = (uint16_t)mr_sdiv64_by(&d2w, ((int64_t)clip[2] + w) * 65535 + w, 2 * w, &r);
+    mr_invw(w, &dw, &e->p);
 }
 
 static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep *dp,

@@ -32,26 +32,24 @@ static inline void mr_set_error(mr_ctx *ctx, int err)
 
 /* The exact 64-bit product of two int32 values. Armv6-M (Cortex-M0/M0+)
  * has no 32x32->64 multiply: GCC calls the general 64x64 __aeabi_lmul
- * there (about 45 instructions with the call); four 16x16 products and
- * the two's complement corrections do it inline (not under -Os: the
- * call is smaller). Elsewhere the plain widening multiply. */
+ * there (about 45 instructions with the call); four 16x16 products do it
+ * inline (not under -Os: the call is smaller). Elsewhere the plain
+ * widening multiply. */
 #if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(__OPTIMIZE_SIZE__)
 static inline int64_t mr_smul64(int32_t a, int32_t b)
 {
-    uint32_t ua = (uint32_t)a, ub = (uint32_t)b;
-    uint32_t al = ua & 0xFFFFu, ah = ua >> 16, bl = ub & 0xFFFFu, bh = ub >> 16;
-    uint32_t ll = al * bl, hh = ah * bh;
-    /* (2^16 - 1)^2 + 2 (2^16 - 1) < 2^32: no carry is lost */
-    uint32_t mid = al * bh + (ll >> 16);
-    uint32_t mid2 = ah * bl + (mid & 0xFFFFu);
-    uint32_t lo = (mid2 << 16) | (ll & 0xFFFFu);
-    uint32_t hi = hh + (mid >> 16) + (mid2 >> 16);
-    /* unsigned product to signed: subtract 2^32 b for a < 0, 2^32 a for
-     * b < 0 (modulo 2^64) */
-    if (a < 0)
-        hi -= ub;
-    if (b < 0)
-        hi -= ua;
+    /* a = ah 2^16 + al with ah = a >> 16 in [-2^15, 2^15) (GCC's >> of a
+     * negative int is arithmetic) and al in [0, 2^16), b likewise. The
+     * products fit int32: |ah bl|, |al bh| <= 2^15 (2^16 - 1) = 2^31 -
+     * 2^15, and adding a 16-bit carry (< 2^16) to either stays inside
+     * (-2^31, 2^31); |ah bh| <= 2^30. The low word is the 32-bit product. */
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int32_t ah = a >> 16, bh = b >> 16;
+    uint32_t ll = al * bl;
+    int32_t mid = ah * (int32_t)bl + (int32_t)(ll >> 16);
+    int32_t mid2 = (int32_t)al * bh + (int32_t)((uint32_t)mid & 0xFFFFu);
+    uint32_t hi = (uint32_t)(ah * bh + (mid >> 16) + (mid2 >> 16));
+    uint32_t lo = (uint32_t)a * (uint32_t)b;
     return (int64_t)(((uint64_t)hi << 32) | lo);
 }
 /* The exact 64-bit product of two uint32 values (the same four 16x16
@@ -88,10 +86,22 @@ static inline uint64_t mr_umul64(uint32_t a, uint32_t b)
 #endif
 #endif
 
+/* a * b for int64 values the caller bounds to int32: mr_smul64 of the low
+ * words on Armv6-M, the plain product elsewhere (no sign extensions). */
+static inline int64_t mr_smul64_fit(int64_t a, int64_t b)
+{
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(__OPTIMIZE_SIZE__)
+    return mr_smul64((int32_t)a, (int32_t)b);
+#else
+    return a * b;
+#endif
+}
+
 /* MR_SOFT_DIV: the target has no hardware divide (Armv6-M: Cortex-M0/M0+),
  * where a libgcc 64-bit division (__aeabi_ldivmod) costs several hundred
- * instructions. The hot divisions then take exact shift-and-subtract
- * routines (same quotients); elsewhere the plain C divisions. */
+ * instructions. The hot divisions then take the exact routines below
+ * (same quotients: digits from a reciprocal, mr_divisor); elsewhere the
+ * plain C divisions. */
 #ifndef MR_SOFT_DIV
 #if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
 #define MR_SOFT_DIV 1
@@ -100,11 +110,163 @@ static inline uint64_t mr_umul64(uint32_t a, uint32_t b)
 #endif
 #endif
 
-#if MR_SOFT_DIV
-/* (mr_fixed.c) floor(n / d) and *rem = n mod d for d != 0 and
+/* The routines for targets without a hardware divide (MR_SOFT_DIV; the
+ * inline ones compile anywhere, tests/test_softdiv.c checks them on the
+ * host). (mr_softdiv.c) floor(n / d) and *rem = n mod d for d != 0 and
  * n < 2^32 d (the quotient fits 32 bits). */
 uint32_t mr_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem);
+
+/* Exact division by a prepared divisor, up to 12 quotient bits per step
+ * from a 16-bit reciprocal and 32-bit multiplies (Armv6-M has a 32x32->32
+ * MULS and nothing wider):
+ *   dn = d 2^s in [2^30, 2^31) (1 <= d < 2^31), D = (dn >> 15) + 1 in
+ *   [2^15 + 1, 2^16], R = floor(2^31 / D) - e with 0 <= e <= 2, so
+ *   2^15 - 2 <= R < 2^16 (mr_divisor_of; e bound checked exhaustively over
+ *   all 2^15 values of D, tests/test_fixed.c).
+ * A digit step (mr_div_digit) takes a partial remainder r < dn and b <= 12
+ * new bits lo < 2^b: x = r 2^b + lo (< dn 2^b), t = floor(x / dn) < 2^b.
+ * Its estimate est = ((r >> 15) R) >> (31 - b) (the product < 2^32) is
+ * t or t - 1: with rt = r >> 15 <= dn >> 15 < 2^16,
+ *   est <= rt R / 2^(31-b) <= rt 2^b / D < r 2^b / dn <= x / dn
+ * (2^15 D > dn), and
+ *   x / dn - rt R / 2^(31-b) < 2^b (rt + D) / ((D - 1) D)  [16 bits of dn]
+ *                             + rt (1 + e) / 2^(31-b)       [R rounding]
+ *                             + 2^b / dn                    [lo]
+ *                             < 2^(b-14) + 3 2^(b-15) + 2^-18 < 1
+ * (dn >= (D - 1) 2^15, rt <= D - 1 < 2^16, b <= 12).
+ * So x - est dn is in [0, 2 dn), below 2^32: computed modulo 2^32 it is
+ * exact, and one compare-subtract corrects the digit. The remainder stays
+ * below dn < 2^31 from step to step. */
+typedef struct mr_divisor {
+    uint32_t dn; /* d 2^s, in [2^30, 2^31) */
+    uint32_t R;  /* floor(2^31 / ((dn >> 15) + 1)) - (0, 1 or 2) */
+    uint32_t s;  /* 0..30 */
+} mr_divisor;
+
+/* floor(2^24 / (257 + i)), i = 0..255 (mr_softdiv.c): for D = (dn >> 15) + 1
+ * with (dn >> 22) & 255 = i, D <= (257 + i) 2^7, a lower bound of 2^31 / D
+ * within 2^-8 of it */
+extern const uint16_t mr_rcp_tab[256];
+
+static inline mr_divisor mr_divisor_of(uint32_t d) /* 1 <= d < 2^31 */
+{
+    mr_divisor v;
+    uint32_t s = 0;
+    /* each step keeps d < 2^31 and raises its lower bound: 2^15, 2^23,
+     * 2^27, 2^29, 2^30 (skipped for a d already in [2^30, 2^31), the
+     * common perspective q) */
+    if ((d >> 30) == 0) {
+        if ((d >> 15) == 0) {
+            d <<= 16;
+            s = 16;
+        }
+        if ((d >> 23) == 0) {
+            d <<= 8;
+            s += 8;
+        }
+        if ((d >> 27) == 0) {
+            d <<= 4;
+            s += 4;
+        }
+        if ((d >> 29) == 0) {
+            d <<= 2;
+            s += 2;
+        }
+        if ((d >> 30) == 0) {
+            d <<= 1;
+            s += 1;
+        }
+    }
+    /* one Newton step from the table's x0 <= 2^31 / D: e = 2^31 - D x0 in
+     * [0, 2^24) and x0 < 2^16, so x0 (e >> 8) < 2^32; the step stays at or
+     * below 2^31 / D (Newton's reciprocal iteration approaches from below,
+     * the truncations only lower it) and ends within 2 of it */
+    uint32_t D = (d >> 15) + 1, x = mr_rcp_tab[(d >> 22) & 255u];
+    uint32_t e = 0x80000000u - D * x;
+    v.R = x + ((x * (e >> 8)) >> 23);
+    v.dn = d;
+    v.s = s;
+    return v;
+}
+
+/* floor((r 2^b + lo) / dn), 1 <= b <= 12, lo < 2^b, r < dn; r becomes the
+ * remainder (< dn). See mr_divisor. */
+static inline uint32_t mr_div_digit(const mr_divisor *v, uint32_t *r, uint32_t lo,
+                                    unsigned b)
+{
+    uint32_t est = ((*r >> 15) * v->R) >> (31u - b);
+    uint32_t x = ((*r << b) | lo) - est * v->dn; /* in [0, 2 dn) */
+    if (x >= v->dn) {
+        x -= v->dn;
+        est++;
+    }
+    *r = x;
+    return est;
+}
+
+/* floor(n / d) and *rem = n mod d for d prepared by mr_divisor_of and
+ * n < 2^32 d: N = n 2^s (< 2^32 dn < 2^63) by dn in three digits of 12,
+ * 12 and 8 bits (the high word of N is the first partial remainder, below
+ * dn), the remainder shifted back (N mod dn = (n mod d) 2^s). */
+static inline uint32_t mr_udiv64_by(const mr_divisor *v, uint64_t n, uint32_t *rem)
+{
+    uint32_t h = (uint32_t)(n >> 32), l = (uint32_t)n;
+    if (v->s != 0) {
+        h = (h << v->s) | (l >> (32u - v->s));
+        l <<= v->s;
+    }
+    uint32_t q = mr_div_digit(v, &h, l >> 20, 12) << 20;
+    q |= mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
+    q |= mr_div_digit(v, &h, l & 0xFFu, 8);
+    *rem = h >> v->s;
+    return q;
+}
+
+/* A divisor d > 0 prepared for several mr_sdiv64_by (the same quotients as
+ * mr_sdiv64, without a hardware divide one normalization for all):
+ * mr_divisor_of(d) for d < 2^31, else dn = 0 (mr_sdiv64_by then falls
+ * back to mr_sdiv64). Elsewhere nothing (dn = 0, unused). */
+static inline mr_divisor mr_divisor_prep(int64_t d)
+{
+#if MR_SOFT_DIV
+    if (d < 0x80000000)
+        return mr_divisor_of((uint32_t)d);
+#else
+    (void)d;
 #endif
+    mr_divisor v = {0, 0, 0};
+    return v;
+}
+
+/* The divisor 2 d from a prepared d (the same dn and R, one less shift;
+ * dn = 0 when 2 d >= 2^31). */
+static inline mr_divisor mr_divisor_x2(const mr_divisor *v)
+{
+    mr_divisor w;
+    w.dn = v->s == 0 ? 0 : v->dn;
+    w.R = v->R;
+    w.s = v->s == 0 ? 0 : v->s - 1;
+    return w;
+}
+
+/* The 1/w mantissa and exponent of project (mr_geom.c), 1 <= w < 2^31:
+ * m = v >> e < 2^16 with v = floor(2^62 / w), e the bit length of v minus
+ * 16. With 2^k <= w < 2^(k+1) and dn = w 2^s (s = 30 - k), v has 62 - k
+ * bits unless w = 2^k (63 - k), so e = 16 + s and m = floor(2^(16+k) / w)
+ * = floor(2^46 / dn), in [2^15, 2^16) for dn > 2^30: two digits (12 + 4
+ * bits) from the partial remainder 2^30 < dn. For dn = 2^30: m = 2^15,
+ * e = 17 + s. */
+static inline void mr_invw_soft(const mr_divisor *v, uint16_t *m, uint8_t *e) /* v: w's */
+{
+    if (v->dn == 0x40000000u) {
+        *m = 0x8000u;
+        *e = (uint8_t)(17u + v->s);
+        return;
+    }
+    uint32_t r = 0x40000000u, d = mr_div_digit(v, &r, 0, 12) << 4;
+    *m = (uint16_t)(d | mr_div_digit(v, &r, 0, 4));
+    *e = (uint8_t)(16u + v->s);
+}
 
 /* a / d truncated toward zero (C), d > 0; *rem = a % d (the sign of a). */
 static inline int64_t mr_sdiv64(int64_t a, int64_t d, int64_t *rem)
@@ -123,6 +285,28 @@ static inline int64_t mr_sdiv64(int64_t a, int64_t d, int64_t *rem)
 #endif
     *rem = a % d; /* NOLINT(clang-analyzer-core.DivideZero): d > 0 (contract) */
     return a / d;
+}
+
+/* mr_sdiv64(a, d, rem) with d prepared by mr_divisor_prep(d) (or
+ * mr_divisor_x2 of the prep of d / 2). */
+static inline __attribute__((always_inline)) int64_t mr_sdiv64_by(const mr_divisor *v, int64_t a,
+                                                                  int64_t d, int64_t *rem)
+{
+#if MR_SOFT_DIV
+    uint64_t ua = a < 0 ? 0u - (uint64_t)a : (uint64_t)a;
+    if (v->dn != 0 && (ua >> 32) < (uint64_t)d) {
+        uint32_t r, q = mr_udiv64_by(v, ua, &r);
+        if (a < 0) {
+            *rem = -(int64_t)r;
+            return -(int64_t)q;
+        }
+        *rem = r;
+        return q;
+    }
+#else
+    (void)v;
+#endif
+    return mr_sdiv64(a, d, rem);
 }
 
 #define MR_CAP_BIT(cap) (1u << (cap))

@@ -39,7 +39,7 @@ static int32_t mr_dot_q16(const int32_t *a, int sa, const int32_t *b, int sb, in
     int64_t hi = 0, lo = 0;
     int i;
     for (i = 0; i < n; i++) {
-        int64_t p = (int64_t)a[i * sa] * b[i * sb];
+        int64_t p = mr_smul64(a[i * sa], b[i * sb]);
         hi += p >> 16;      /* |p >> 16| < 2^46 */
         lo += p & 0xFFFF;
     }

@@ -588,76 +588,92 @@ static inline int32_t clamp_colour16(int64_t v)
 }
 
 #if MR_SOFT_DIV
-/* floor(r 2^24 / q) for r < q < 2^31, by restoring division: the
- * remainder stays below q, so its doubling fits 32 bits. */
-static inline uint32_t frac24(uint32_t r, uint32_t q)
+/* floor(m 2^24 / q) for m < q, dn = q 2^s: the same quotient of m 2^s by
+ * dn in two 12-bit digits (mr_div_digit; the first partial remainder
+ * m 2^s < dn) */
+static inline uint32_t frac24(uint32_t m, const mr_divisor *v)
 {
-    uint32_t d = 0;
-#define MR_FRAC_BIT                                                           \
-    do {                                                                      \
-        r <<= 1;                                                              \
-        d <<= 1;                                                              \
-        if (r >= q) {                                                         \
-            r -= q;                                                           \
-            d |= 1u;                                                          \
-        }                                                                     \
-    } while (0)
-    for (int i = 0; i < 6; i++) {
-        MR_FRAC_BIT;
-        MR_FRAC_BIT;
-        MR_FRAC_BIT;
-        MR_FRAC_BIT;
-    }
-#undef MR_FRAC_BIT
-    return d;
+    uint32_t r = m << v->s;
+    uint32_t d = mr_div_digit(v, &r, 0, 12) << 12;
+    return d | mr_div_digit(v, &r, 0, 12);
 }
 #endif
 
 /* Perspective colour of one channel from the c*q and q plane values
- * (q >= 1). */
-static inline int32_t persp_col(int32_t cq, int32_t q)
+ * (q >= 1; v: q prepared by mr_divisor_of, used without a hardware
+ * divide). */
+static inline int32_t persp_col(int32_t cq, int32_t q, const mr_divisor *v)
 {
 #if MR_SOFT_DIV
     /* the same value as the 64-bit expression below: with m = |cq|, the
      * truncated quotient is +-floor(m 2^24 / q); m >= q makes it at least
      * 2^24 in magnitude, which clamps (2^24 + 2^15 > 2^24 - 1, and
      * -2^24 + 2^15 < 0); otherwise it is frac24(m, q) < 2^24 */
-    uint32_t uq = (uint32_t)q;
     uint32_t m = cq < 0 ? 0u - (uint32_t)cq : (uint32_t)cq;
-    if (m >= uq)
+    if (m >= (uint32_t)q)
         return cq < 0 ? 0 : 0xFFFFFF;
-    uint32_t d = frac24(m, uq);
+    uint32_t d = frac24(m, v);
     if (cq < 0)
         return d > 0x8000u ? 0 : (int32_t)(0x8000u - d);
     return d + 0x8000u > 0xFFFFFFu ? 0xFFFFFF : (int32_t)(d + 0x8000u);
 #else
+    (void)v;
     return clamp_colour16((((int64_t)cq * ((int64_t)1 << 24)) / q) + 0x8000); /* cq may be < 0 */
 #endif
 }
 
+/* PERSP_RGB(c0, c1, c2, q, cq0, cq1, cq2): the three perspective colours
+ * of a segment end, c_k = persp_col(cq_k, q), q >= 1, from the 32-bit
+ * plane sums (the exact plane values, see tri_rows_t). Without a hardware
+ * divide one out-of-line call (persp_rgb) that prepares q once for the
+ * three quotients and keeps the row loop's registers free; elsewhere three
+ * inlined divisions. */
 #if MR_SOFT_DIV
-/* ceil(2^16 / n), n = 1..15 */
-static const uint16_t mr_rcp16[16] = {0,    0,    32768, 21846, 16384, 13108, 10923, 9363,
-                                      8192, 7282, 6554,  5958,  5462,  5042,  4682,  4370};
+static __attribute__((noinline)) void persp_rgb(int32_t c[3], int32_t q, uint32_t cq0,
+                                                uint32_t cq1, uint32_t cq2)
+{
+    mr_divisor v = mr_divisor_of((uint32_t)q);
+    c[0] = persp_col((int32_t)cq0, q, &v);
+    c[1] = persp_col((int32_t)cq1, q, &v);
+    c[2] = persp_col((int32_t)cq2, q, &v);
+}
+#define PERSP_RGB(c0, c1, c2, q, cq0, cq1, cq2)                               \
+    do {                                                                      \
+        int32_t c_[3];                                                        \
+        persp_rgb(c_, q, cq0, cq1, cq2);                                      \
+        c0 = c_[0];                                                           \
+        c1 = c_[1];                                                           \
+        c2 = c_[2];                                                           \
+    } while (0)
+#else
+#define PERSP_RGB(c0, c1, c2, q, cq0, cq1, cq2)                               \
+    do {                                                                      \
+        c0 = persp_col((int32_t)(cq0), q, 0);                                 \
+        c1 = persp_col((int32_t)(cq1), q, 0);                                 \
+        c2 = persp_col((int32_t)(cq2), q, 0);                                 \
+    } while (0)
+#endif
+
+#if MR_SOFT_DIV
+/* ceil(2^20 / n), n = 2..15 */
+static const uint32_t mr_rcp16[16] = {0,     0,     524288, 349526, 262144, 209716, 174763, 149797,
+                                      131072, 116509, 104858, 95326,  87382,  80660,  74899,  69906};
 /* v / n (C truncation) for |v| < 2^24, 1 <= n <= 15: long division of
- * |v| by bytes, each digit floor(a / n) = (a ceil(2^16 / n)) >> 16, which
- * is exact for every a < 256 n (the partial dividends: remainder < n,
- * times 256, plus a byte; checked exhaustively for n = 2..15), and a
- * ceil(2^16 / n) < 2^28 fits 32 bits. */
+ * |v| in two 12-bit digits, each floor(a / n) = (a M) >> 20 with M =
+ * ceil(2^20 / n) = (2^20 + e) / n, 0 <= e < n: for the partial dividends
+ * a < 2^12 n (remainder < n, times 2^12, plus 12 bits) the error term
+ * a e / 2^20 < n (n - 1) 2^12 / 2^20 < 1 leaves the floor exact, and
+ * a M <= (2^12 n - 1)(2^20 + n - 1) / n < 2^32 + 2^12 (n - 1) - 2^20 / n
+ * + 1 < 2^32 (n (n - 1) <= 210). Checked exhaustively for |v| < 2^24. */
 static inline int32_t sdiv_small(int32_t v, int32_t n)
 {
     if (n == 1)
         return v;
     uint32_t u = v < 0 ? 0u - (uint32_t)v : (uint32_t)v;
     uint32_t un = (uint32_t)n, M = mr_rcp16[un];
-    uint32_t a = u >> 16, qd = (a * M) >> 16, r = a - qd * un, q = qd;
-    a = (r << 8) | ((u >> 8) & 255u);
-    qd = (a * M) >> 16;
-    r = a - qd * un;
-    q = (q << 8) | qd;
-    a = (r << 8) | (u & 255u);
-    qd = (a * M) >> 16;
-    q = (q << 8) | qd;
+    uint32_t qh = ((u >> 12) * M) >> 20;
+    uint32_t a = ((u >> 12) - qh * un) << 12 | (u & 0xFFFu);
+    uint32_t q = (qh << 12) | ((a * M) >> 20);
     return v < 0 ? -(int32_t)q : (int32_t)q;
 }
 #endif
@@ -1062,9 +1078,8 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                  * 32-bit sums are the exact plane values. */
                 int32_t q = (int32_t)q0;
                 if (q < 1) q = 1;
-                int32_t c0 = persp_col((int32_t)c0s, q);
-                int32_t c1 = persp_col((int32_t)c1s, q);
-                int32_t c2 = persp_col((int32_t)c2s, q);
+                int32_t c0, c1, c2;
+                PERSP_RGB(c0, c1, c2, q, c0s, c1s, c2s);
                 int32_t dr = 0, dg = 0, db = 0;
                 if (hi - lo < MR_PERSP_SEGMENT_PX) {
                     /* one segment (the loop below, unrolled) */
@@ -1074,9 +1089,12 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                         uint32_t un = (uint32_t)n;
                         q = (int32_t)(q0 + gxq * un);
                         if (q < 1) q = 1;
-                        dr = seg_div(persp_col((int32_t)(c0s + gxc0 * un), q) - c0, n);
-                        dg = seg_div(persp_col((int32_t)(c1s + gxc1 * un), q) - c1, n);
-                        db = seg_div(persp_col((int32_t)(c2s + gxc2 * un), q) - c2, n);
+                        int32_t e0, e1, e2;
+                        PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * un, c1s + gxc1 * un,
+                                  c2s + gxc2 * un);
+                        dr = seg_div(e0 - c0, n);
+                        dg = seg_div(e1 - c1, n);
+                        db = seg_div(e2 - c2, n);
                     }
                     row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y, z, gxz,
                              (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr,
@@ -1092,9 +1110,9 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                         uint32_t ue = (uint32_t)(xe - lo);
                         q = (int32_t)(q0 + gxq * ue);
                         if (q < 1) q = 1;
-                        int32_t e0 = persp_col((int32_t)(c0s + gxc0 * ue), q);
-                        int32_t e1 = persp_col((int32_t)(c1s + gxc1 * ue), q);
-                        int32_t e2 = persp_col((int32_t)(c2s + gxc2 * ue), q);
+                        int32_t e0, e1, e2;
+                        PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * ue, c1s + gxc1 * ue,
+                                  c2s + gxc2 * ue);
                         /* colours are in [0, 2^24): the differences and their
                          * quotients are exact in 32 bits */
                         if (n > 0) {

@@ -12,6 +12,7 @@
 #   make [SCENE=f.scn] qemu-check   only the EK-LM3S6965 part of test-targets
 #                         (OLED captures == mr-render --board / mr-run --dry-run)
 #   make bench-targets    instructions per frame on M0 and M3 (TCG plugin)
+#   make bench-profile    one case's instructions per function (see below)
 # Everything lands in $(BUILD)/targets/<target>/.
 
 RV_PREFIX ?= riscv64-unknown-elf-
@@ -279,6 +280,19 @@ $(MRCOUNT): tools/qemu/mrcount.c
 bench-targets: $(MRCOUNT) $(foreach t,m0-16k m3-16k m0 m3,$(XLIB_DIR)/$t/tt-bench.elf)
 	$(Q)QEMU_TIMEOUT=$(QEMU_TIMEOUT) ARM_NM=$(ARM_NM) sh tests/targets/bench.sh $(MRCOUNT) \
 		$(foreach t,m0-16k m3-16k m0 m3,$t '$($t_RUN)' $(XLIB_DIR)/$t/tt-bench.elf)
+
+# Where the instructions of one bench case go (tests/targets/mrprof.sh):
+#   make bench-profile [PROF_TARGET=m0] [PROF_CASE=0] [PROF_MODE=func|inline|line]
+# (case 0: the sphere; inline / line need debug info: CORE_OPT='-O2 -g' in
+# its own BUILD folder; Arm targets only)
+PROF_TARGET ?= m0
+PROF_CASE ?= 0
+PROF_MODE ?= func
+.PHONY: bench-profile
+bench-profile: $(MRCOUNT) $(XLIB_DIR)/$(PROF_TARGET)/tt-bench.elf
+	$(Q)QEMU_TIMEOUT=$(QEMU_TIMEOUT) ARM_NM=$(ARM_NM) ARM_ADDR2LINE=$(ARM_PREFIX)addr2line \
+		sh tests/targets/mrprof.sh $(MRCOUNT) '$($(PROF_TARGET)_RUN)' \
+		$(XLIB_DIR)/$(PROF_TARGET)/tt-bench.elf $(PROF_CASE) $(PROF_MODE)
 
 # ---------------- size ----------------
 $(XLIB_DIR)/%/sizes.o: tests/targets/tt_sizes.c $(wildcard core/*.h) port/mr_port.h

@@ -15,6 +15,15 @@
  * and at exit "mrcount: total C". Output goes to FILE when out= is given,
  * else to stderr. Without start/stop only the total is printed.
  *
+ * Profile: prof=N (N = window number, from 0) also gives every guest
+ * instruction address its own inline counter (one table entry per address,
+ * shared by retranslations) and, at the end of window N, prints
+ *
+ *   mrcount: pc 0xADDR insns C
+ *
+ * for each address executed in that window (C: its executions; the sum is
+ * the window's count). tests/targets/mrprof.sh sums them per function.
+ *
  * Debian ships no qemu-plugin.h, so the few API declarations used are
  * written out below (QEMU plugin API version 1, as spoken by QEMU 7.2).
  * Build: cc -O2 -shared -fPIC -fvisibility=hidden -o libmrcount.so mrcount.c
@@ -71,12 +80,47 @@ static unsigned windows;
 static uint64_t start_addr = UINT64_MAX, stop_addr = UINT64_MAX;
 static FILE *out;
 
+/* prof=N: per-address counters, an open-addressing table of fixed size
+ * (entries never move: their counters are the targets of inline adds) */
+typedef struct pc_ent {
+    uint64_t va;    /* guest address; UINT64_MAX: free */
+    uint64_t count; /* executions so far */
+    uint64_t snap;  /* count at the start of the profiled window */
+} pc_ent;
+#define PC_BITS 18 /* 2^18 entries: > 256 KiB of Thumb code, 2 bytes each */
+#define PC_SIZE ((size_t)1 << PC_BITS)
+static pc_ent *pcs;
+static long prof_window = -1;
+static int pcs_full;
+
+static pc_ent *pc_lookup(uint64_t va)
+{
+    size_t i = (size_t)((va >> 1) * 0x9E3779B97F4A7C15u >> (64 - PC_BITS));
+    for (size_t k = 0; k < PC_SIZE; k++, i = (i + 1) & (PC_SIZE - 1)) {
+        if (pcs[i].va == va)
+            return &pcs[i];
+        if (pcs[i].va == UINT64_MAX) {
+            pcs[i].va = va;
+            return &pcs[i];
+        }
+    }
+    return NULL;
+}
+
+static int prof_this_window(void)
+{
+    return pcs && (long)windows == prof_window;
+}
+
 static void on_start(unsigned int vcpu, void *u)
 {
     (void)vcpu;
     (void)u;
     begin_count = count;
     in_window = 1;
+    if (prof_this_window())
+        for (size_t i = 0; i < PC_SIZE; i++)
+            pcs[i].snap = pcs[i].count;
 }
 
 static void on_stop(unsigned int vcpu, void *u)
@@ -86,8 +130,17 @@ static void on_stop(unsigned int vcpu, void *u)
     if (!in_window)
         return;
     in_window = 0;
-    fprintf(out, "mrcount: window %u insns %" PRIu64 "\n", windows++,
+    fprintf(out, "mrcount: window %u insns %" PRIu64 "\n", windows,
             count - begin_count);
+    if (prof_this_window()) {
+        for (size_t i = 0; i < PC_SIZE; i++)
+            if (pcs[i].va != UINT64_MAX && pcs[i].count != pcs[i].snap)
+                fprintf(out, "mrcount: pc 0x%" PRIx64 " insns %" PRIu64 "\n", pcs[i].va,
+                        pcs[i].count - pcs[i].snap);
+        if (pcs_full)
+            fprintf(out, "mrcount: profile table full: counts incomplete\n");
+    }
+    windows++;
     fflush(out);
 }
 
@@ -109,6 +162,14 @@ static void on_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
                                                    QEMU_PLUGIN_CB_NO_REGS, NULL);
         qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64,
                                                    &count, 1);
+        if (pcs) {
+            pc_ent *e = pc_lookup(va);
+            if (e)
+                qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64,
+                                                           &e->count, 1);
+            else
+                pcs_full = 1;
+        }
     }
 }
 
@@ -145,6 +206,11 @@ MR_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t *info,
         } else if (strncmp(a, "stop=", 5) == 0) {
             if (parse_addr(a + 5, &stop_addr))
                 goto bad;
+        } else if (strncmp(a, "prof=", 5) == 0) {
+            char *end;
+            prof_window = strtol(a + 5, &end, 10);
+            if (a[5] == '\0' || *end != '\0' || prof_window < 0)
+                goto bad;
         } else if (strncmp(a, "out=", 4) == 0) {
             out = fopen(a + 4, "w");
             if (!out) {
@@ -156,8 +222,17 @@ MR_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t *info,
         }
         continue;
     bad:
-        fprintf(stderr, "mrcount: bad argument '%s' (start=ADDR stop=ADDR out=FILE)\n", a);
+        fprintf(stderr, "mrcount: bad argument '%s' (start=ADDR stop=ADDR prof=N out=FILE)\n", a);
         return -1;
+    }
+    if (prof_window >= 0) {
+        pcs = malloc(PC_SIZE * sizeof *pcs);
+        if (!pcs) {
+            fprintf(stderr, "mrcount: out of memory\n");
+            return -1;
+        }
+        for (size_t i = 0; i < PC_SIZE; i++)
+            pcs[i] = (pc_ent){UINT64_MAX, 0, 0};
     }
     qemu_plugin_register_vcpu_tb_trans_cb(id, on_trans);
     qemu_plugin_register_atexit_cb(id, at_exit, NULL);

@@ -1,0 +1,180 @@
+/*
+ * test_softdiv.c - the divisions for targets without a hardware divide
+ * (MR_SOFT_DIV, mr_internal.h / mr_fixed.c) against the C division, on the
+ * host: the reciprocal of mr_divisor_of for every one of its 2^15 inputs
+ * (the bound the digit proof rests on), the digit step at the edges of its
+ * range and at random, mr_udiv64_32, project's 1/w (mr_invw_soft), the
+ * soft mr_sdiv64 and mr_sdiv64_by (prepared divisors, mr_divisor_x2).
+ */
+#define MR_SOFT_DIV 1 /* the soft routines, compiled here (the host core has none) */
+#include <stdint.h>
+#include <stdio.h>
+
+#include "mr_internal.h"
+#include "mr_softdiv.c"
+#include "mr_test.h"
+
+static uint64_t rng_state = 0x2545F4914F6CDD1Dull;
+static uint64_t rnd64(void)
+{
+    rng_state ^= rng_state >> 12;
+    rng_state ^= rng_state << 25;
+    rng_state ^= rng_state >> 27;
+    return rng_state * 2685821657736338717ull;
+}
+static uint32_t rnd32(void) { return (uint32_t)(rnd64() >> 32); }
+/* below n (n >= 1), biased towards both ends */
+static uint32_t rnd_below(uint32_t n)
+{
+    uint32_t x = rnd32() % n;
+    switch (rnd32() & 3) {
+    case 0: return x >> (rnd32() % 32);
+    case 1: return n - 1 - (x >> (rnd32() % 32));
+    default: return x;
+    }
+}
+
+/* R = floor(2^31 / D) - e, 0 <= e <= 2, for every D; d at any shift */
+static void t_reciprocal(void)
+{
+    int bad = 0, emax = 0;
+    for (uint32_t qt = 1u << 15; qt < 1u << 16; qt++) {
+        uint32_t D = qt + 1, R0 = (uint32_t)((1ull << 31) / D);
+        mr_divisor v = mr_divisor_of(qt << 15);
+        int e = (int)R0 - (int)v.R;
+        if (e > emax) emax = e;
+        if (e < 0 || e > 2 || v.dn != qt << 15 || v.s != 0) {
+            if (bad++ < 5)
+                fprintf(stderr, "qt %u: R %u, floor %u\n", qt, v.R, R0);
+        }
+    }
+    for (int k = 0; k < 31; k++) { /* normalization: d = 2^k .. 2^(k+1) - 1 */
+        for (int i = 0; i < 1000; i++) {
+            uint32_t d = (1u << k) + rnd_below(1u << k);
+            mr_divisor v = mr_divisor_of(d);
+            bad += v.s != (uint32_t)(30 - k) || v.dn != d << v.s;
+        }
+    }
+    printf("  mr_divisor_of: reciprocal at most %d below floor(2^31 / D), bound 2\n", emax);
+    MR_CHECK(bad == 0);
+}
+
+/* every b, the extreme r and lo for each D, random ones */
+static void t_digit(void)
+{
+    int bad = 0;
+    for (uint32_t qt = 1u << 15; qt < 1u << 16; qt++) {
+        uint32_t lows[4] = {0, 1, 0x4000u, 0x7FFFu};
+        for (int j = 0; j < 4; j++) {
+            mr_divisor v = mr_divisor_of((qt << 15) | lows[j]);
+            for (unsigned b = 1; b <= 12; b++) {
+                for (int i = 0; i < 6; i++) {
+                    uint32_t r = i < 2 ? v.dn - 1 - (uint32_t)i : i == 2 ? 0 : rnd_below(v.dn);
+                    uint32_t lo = i & 1 ? (1u << b) - 1 : rnd_below(1u << b);
+                    uint64_t x = ((uint64_t)r << b) | lo;
+                    uint32_t rr = r, q = mr_div_digit(&v, &rr, lo, b);
+                    if (q != x / v.dn || rr != x % v.dn) {
+                        if (bad++ < 5)
+                            fprintf(stderr, "dn %u r %u lo %u b %u: %u\n", v.dn, r, lo, b, q);
+                    }
+                }
+            }
+        }
+    }
+    MR_CHECK(bad == 0);
+}
+
+static int check_udiv(uint64_t n, uint32_t d)
+{
+    uint32_t r, q = mr_udiv64_32(n, d, &r);
+    if (q == n / d && r == n % d)
+        return 0;
+    fprintf(stderr, "mr_udiv64_32(%llu, %u) = %u rem %u\n", (unsigned long long)n, d, q, r);
+    return 1;
+}
+
+static void t_udiv64_32(void)
+{
+    int bad = 0;
+    for (int k = 0; k < 32; k++) {
+        for (int i = 0; i < 20000; i++) {
+            uint32_t d = (1u << k) + (k ? rnd_below(1u << k) : 0);
+            /* n < 2^32 d: the high word below d, and its extremes */
+            uint32_t h = i == 0 ? d - 1 : i == 1 ? 0 : rnd_below(d);
+            uint32_t l = i == 0 ? 0xFFFFFFFFu : i == 2 ? 0 : rnd32() >> (rnd32() % 32);
+            bad += check_udiv(((uint64_t)h << 32) | l, d);
+            /* small quotients */
+            bad += check_udiv((uint64_t)d * (rnd32() >> (rnd32() % 32)) + rnd_below(d), d);
+        }
+    }
+    bad += check_udiv(0xFFFFFFFEFFFFFFFFull, 0xFFFFFFFFu);
+    bad += check_udiv(0x7FFFFFFEFFFFFFFFull, 0x7FFFFFFFu);
+    bad += check_udiv(0xFFFFFFFFull, 1);
+    MR_CHECK(bad == 0);
+}
+
+/* the 1/w mantissa and exponent of project against the 62-bit quotient */
+static int check_invw(uint32_t w)
+{
+    uint64_t v = ((uint64_t)1 << 62) / w;
+    int e = 48 - __builtin_clzll(v);
+    uint16_t m;
+    uint8_t e2;
+    mr_divisor dv = mr_divisor_of(w);
+    mr_invw_soft(&dv, &m, &e2);
+    if (m == (uint16_t)(v >> e) && e2 == e)
+        return 0;
+    fprintf(stderr, "mr_invw_soft(%u) = %u, %u\n", w, m, e2);
+    return 1;
+}
+
+static void t_invw(void)
+{
+    int bad = 0;
+    for (uint32_t w = 1; w < 1u << 20; w++)
+        bad += check_invw(w);
+    for (int k = 20; k < 31; k++) {
+        bad += check_invw(1u << k);
+        for (int i = 0; i < 100000; i++)
+            bad += check_invw((1u << k) + rnd_below(1u << k));
+    }
+    bad += check_invw(0x7FFFFFFFu);
+    MR_CHECK(bad == 0);
+}
+
+static void t_sdiv64(void)
+{
+    int bad = 0;
+    for (int i = 0; i < 400000; i++) {
+        int64_t a = (int64_t)rnd64() >> (rnd32() % 64);
+        int64_t d = (int64_t)(rnd64() >> 1 >> (rnd32() % 63));
+        if (d == 0)
+            d = 1;
+        mr_divisor v;
+        if (i & 1) { /* an even d through mr_divisor_x2 */
+            d = d > 1 ? d / 2 * 2 : 2;
+            v = mr_divisor_prep(d / 2);
+            v = mr_divisor_x2(&v);
+        } else {
+            v = mr_divisor_prep(d);
+        }
+        int64_t r, q = mr_sdiv64(a, d, &r), r2, q2 = mr_sdiv64_by(&v, a, d, &r2);
+        if (q != a / d || r != a % d || q2 != q || r2 != r) {
+            if (bad++ < 5)
+                fprintf(stderr, "mr_sdiv64(%lld, %lld) = %lld rem %lld, by %lld rem %lld\n",
+                        (long long)a, (long long)d, (long long)q, (long long)r, (long long)q2,
+                        (long long)r2);
+        }
+    }
+    MR_CHECK(bad == 0);
+}
+
+int main(void)
+{
+    MR_RUN(t_reciprocal);
+    MR_RUN(t_digit);
+    MR_RUN(t_udiv64_32);
+    MR_RUN(t_invw);
+    MR_RUN(t_sdiv64);
+    return mr_test_end("test_softdiv");
+}
