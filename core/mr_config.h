@@ -90,6 +90,21 @@
  * frame that needs a second geometry pass reports MR_E_BIN_TOO_SMALL. */
 /* #define MR_SNAPSHOT_BYTES */
 
+/** Fast path of indexed triangles from 3-component vertex arrays
+ * (mr_geom.c tris_fast: state prepared once per draw, culled triangles in
+ * a short loop; the same results). Costs about 3.5 KB of Armv6-M code and
+ * about 370 bytes more stack below mr_draw_elements (the prepared state
+ * and the loop's frame sit under the clipping path); default on, off when
+ * the build optimizes for size (-Os). A 16 KiB part with a 2.5 KiB stack
+ * turns it off. */
+#ifndef MR_GEOM_FAST
+#if defined(__OPTIMIZE_SIZE__)
+#define MR_GEOM_FAST 0
+#else
+#define MR_GEOM_FAST 1
+#endif
+#endif
+
 /** Vertices kept for immediate mode assembly (begin/end). Fixed: fans and
  * loops keep their first vertex, strips the last two. */
 #define MR_IMM_KEEP 3

@@ -10,17 +10,7 @@
  */
 #include "mr_internal.h"
 
-/* MR_GEOM_FAST: indexed triangles of 3-component arrays take tris_fast
- * (state prepared once per draw, culled triangles in a short loop, the
- * same results); about 3.5 KB of Armv6-M code, so -Os builds keep the
- * general path unless they ask for it. */
-#ifndef MR_GEOM_FAST
-#if defined(__OPTIMIZE_SIZE__)
-#define MR_GEOM_FAST 0
-#else
-#define MR_GEOM_FAST 1
-#endif
-#endif
+/* MR_GEOM_FAST: mr_config.h */
 /* The hot paths of indexed triangles are inlined into their loop (-Os:
  * left to the compiler, one copy of each). */
 #if defined(__OPTIMIZE_SIZE__)

@@ -59,7 +59,17 @@ static inline int32_t mr__rsh_sat(int64_t v, int s)
     return mr_sat32((v + ((int64_t)1 << (s - 1))) >> s);
 }
 
-static inline int64_t mr__dot3(const int32_t a[3], const int32_t b[3])
+/* Out of line where products are 32-bit only (Armv6-M): inlined, the
+ * 16x16 partial products of three mr_smul64 add 144 bytes to the frame of
+ * mr_light_vertex (arm-none-eabi-gcc 12 -O2 -fstack-usage: 496 -> 352),
+ * which a 16 KiB part's 2.5 KiB stack cannot spare; the call costs about
+ * 10 instructions per dot product. */
+#if MR_MUL32_ONLY
+#define MR__DOT3_INLINE __attribute__((noinline))
+#else
+#define MR__DOT3_INLINE inline
+#endif
+static MR__DOT3_INLINE int64_t mr__dot3(const int32_t a[3], const int32_t b[3])
 {
     return mr_smul64(a[0], b[0]) + mr_smul64(a[1], b[1]) + mr_smul64(a[2], b[2]);
 }

@@ -27,13 +27,14 @@ QEMU_MIPS ?= qemu-mips
 # <t>_LD/_LIBS: link; <t>_RAM: the harness's RAM budget (band / bin bytes);
 # <t>_RUN: the QEMU command. All but m0-16k and m3-16k use the default
 # configuration. The two 16k builds are what a 16 KiB part needs (no state
-# snapshot, a 16-entry vertex cache: half the context) with a 16 KiB
+# snapshot, a 16-entry vertex cache: half the context; no MR_GEOM_FAST:
+# its stack does not fit the microbit's 2.5 KiB) with a 16 KiB
 # budget: m0-16k runs on the microbit (a real 16 KiB Cortex-M0), m3-16k
 # only for the like-for-like instruction counts. m0 runs on lm3s6965evb
 # with -cpu cortex-m0 (QEMU's Cortex-M0 model, 64 KiB of RAM).
 XTARGETS := m0 m0-16k m3 m4f rv32 mips
 XSIZE_TARGETS := m0 m3 m4f rv32
-CFG_16K := -DMR_CFG_STATE_SNAPSHOT=0 -DMR_VCACHE_SIZE=16
+CFG_16K := -DMR_CFG_STATE_SNAPSHOT=0 -DMR_VCACHE_SIZE=16 -DMR_GEOM_FAST=0
 RAM_16K := -DTT_BAND_BYTES=2560 -DTT_BIN_BYTES=6144
 # the budget of the default-configuration benchmarks (fits 64 KiB)
 RAM_BENCH := -DTT_BAND_BYTES=8192 -DTT_BIN_BYTES=32768
