@@ -117,8 +117,8 @@ static inline __attribute__((always_inline)) void xform3(const mr_q16_t m9[9],
     const int32_t v0 = v[0], v1 = v[1], v2 = v[2];
     /* unrolled by hand: the three rows stay in registers */
 #define MR_X3_ROW(r)                                                             \
-    int64_t p0_##r = mr_smul64(m9[r * 3], v0), p1_##r = mr_smul64(m9[r * 3 + 1], v1); \
-    int64_t p2_##r = mr_smul64(m9[r * 3 + 2], v2);                               \
+    int64_t p0_##r = mr_smul64(m9[(r) * 3], v0), p1_##r = mr_smul64(m9[(r) * 3 + 1], v1); \
+    int64_t p2_##r = mr_smul64(m9[(r) * 3 + 2], v2);                          \
     mr_q16_t t##r = mr_sat32((p0_##r >> 16) + (p1_##r >> 16) + (p2_##r >> 16) +  \
                              (((p0_##r & 0xFFFF) + (p1_##r & 0xFFFF) +            \
                                (p2_##r & 0xFFFF) + 0x8000) >> 16))

@@ -640,17 +640,17 @@ static __attribute__((noinline)) void persp_rgb(int32_t c[3], int32_t q, uint32_
 #define PERSP_RGB(c0, c1, c2, q, cq0, cq1, cq2)                               \
     do {                                                                      \
         int32_t c_[3];                                                        \
-        persp_rgb(c_, q, cq0, cq1, cq2);                                      \
-        c0 = c_[0];                                                           \
-        c1 = c_[1];                                                           \
-        c2 = c_[2];                                                           \
+        persp_rgb(c_, (q), (cq0), (cq1), (cq2));                              \
+        (c0) = c_[0];                                                         \
+        (c1) = c_[1];                                                         \
+        (c2) = c_[2];                                                         \
     } while (0)
 #else
 #define PERSP_RGB(c0, c1, c2, q, cq0, cq1, cq2)                               \
     do {                                                                      \
-        c0 = persp_col((int32_t)(cq0), q, 0);                                 \
-        c1 = persp_col((int32_t)(cq1), q, 0);                                 \
-        c2 = persp_col((int32_t)(cq2), q, 0);                                 \
+        (c0) = persp_col((int32_t)(cq0), (q), 0);                             \
+        (c1) = persp_col((int32_t)(cq1), (q), 0);                             \
+        (c2) = persp_col((int32_t)(cq2), (q), 0);                             \
     } while (0)
 #endif
 

@@ -50,7 +50,7 @@ done
 
 echo "Instructions per frame (exact counts of a QEMU TCG plugin; no cycle model:"
 echo "QEMU does not model wait states, multiplier latency or branch penalties)."
-echo "m0-16k / m3-16k: core built with -DMR_CFG_STATE_SNAPSHOT=0 -DMR_VCACHE_SIZE=16,"
+echo "m0-16k / m3-16k: core built with -DMR_CFG_STATE_SNAPSHOT=0 -DMR_VCACHE_SIZE=16 -DMR_GEOM_FAST=0,"
 echo "2.5 KiB band + 6 KiB bin (what fits a 16 KiB part; m0-16k on the microbit);"
 echo "m0 / m3: default build, 8 KiB band + 32 KiB bin (m0: lm3s6965evb -cpu cortex-m0)."
 echo "Cortex-M0 builds are -mcpu=cortex-m0plus (Armv6-M). (passes/band): geometry passes"
