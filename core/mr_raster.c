@@ -142,9 +142,82 @@ void mr_raster_put(const mr_rband *rb, int x, int y, uint8_t r, uint8_t g, uint8
     }
 }
 
+/* MR_LANES64: 64-bit registers (host builds) step two 32-bit pixel
+ * values in one add (span_px), and the clears store two words at a time. */
+#ifndef MR_LANES64
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define MR_LANES64 1
+#else
+#define MR_LANES64 0
+#endif
+#endif
+
 /* Machine words for the clears (byte-aliasing stores). */
 typedef uintptr_t __attribute__((may_alias)) mr_word;
 #define MR_WORD_BYTES ((uint32_t)sizeof(mr_word))
+
+/* Stores w into the words d[0 .. words). */
+#ifdef __OPTIMIZE_SIZE__
+static void fill_words(mr_word *d, uint32_t words, mr_word w)
+#else
+static inline __attribute__((always_inline)) void fill_words(mr_word *d, uint32_t words,
+                                                             mr_word w)
+#endif
+{
+    uint32_t k = 0;
+#if MR_LANES64
+    /* two words per store (unaligned 16-byte stores of the host) */
+    typedef mr_word __attribute__((vector_size(2 * sizeof(mr_word)), may_alias,
+                                   aligned(sizeof(mr_word)))) mr_word2;
+    const mr_word2 w2 = {w, w};
+    for (; k + 32u <= words; k += 32u) {
+        mr_word2 *d2 = (mr_word2 *)(void *)(d + k);
+        d2[0] = w2;
+        d2[1] = w2;
+        d2[2] = w2;
+        d2[3] = w2;
+        d2[4] = w2;
+        d2[5] = w2;
+        d2[6] = w2;
+        d2[7] = w2;
+        d2[8] = w2;
+        d2[9] = w2;
+        d2[10] = w2;
+        d2[11] = w2;
+        d2[12] = w2;
+        d2[13] = w2;
+        d2[14] = w2;
+        d2[15] = w2;
+    }
+    if (k + 16u <= words) {
+        mr_word2 *d2 = (mr_word2 *)(void *)(d + k);
+        d2[0] = w2;
+        d2[1] = w2;
+        d2[2] = w2;
+        d2[3] = w2;
+        d2[4] = w2;
+        d2[5] = w2;
+        d2[6] = w2;
+        d2[7] = w2;
+        k += 16u;
+    }
+    for (; k + 2u <= words; k += 2u)
+        *(mr_word2 *)(void *)(d + k) = w2;
+#else
+    for (; k + 8u <= words; k += 8u) {
+        d[k] = w;
+        d[k + 1u] = w;
+        d[k + 2u] = w;
+        d[k + 3u] = w;
+        d[k + 4u] = w;
+        d[k + 5u] = w;
+        d[k + 6u] = w;
+        d[k + 7u] = w;
+    }
+#endif
+    for (; k < words; k++)
+        d[k] = w;
+}
 
 /* Fills `bytes` bytes at p with the pattern pat[i % period] (period 1..3,
  * phase 0 at p): bytes to the first word boundary, then whole words
@@ -158,20 +231,32 @@ static void fill_pattern(uint8_t *p, uint32_t bytes, const uint8_t *pat, uint32_
             ph = 0;
     }
     uint32_t words = (bytes - i) / MR_WORD_BYTES;
-    if (words > 0) {
+    if (words > 0 && period != 3u) {
+        /* a word of whole periods of 1 or 2 bytes: the period's bytes read
+         * as one native value and replicated into every lane (the same
+         * bytes in either byte order) */
+        mr_word w;
+        if (period == 1u) {
+            w = (mr_word)pat[0] * (~(mr_word)0 / 0xFFu);
+        } else {
+            uint16_t __attribute__((may_alias)) v16;
+            uint8_t *vb = (uint8_t *)&v16;
+            vb[0] = pat[ph];
+            vb[1] = pat[ph ^ 1u];
+            w = (mr_word)v16 * (~(mr_word)0 / 0xFFFFu);
+        }
+        fill_words((mr_word *)(void *)(p + i), words, w);
+        i += words * MR_WORD_BYTES; /* a whole number of periods */
+    } else if (words > 0) {
         mr_word w[3];
         uint8_t *wb = (uint8_t *)w;
         uint32_t q = ph;
-        /* a word holds whole periods of 1 and 2 bytes: the three words are
-         * equal then; period 3 needs all three */
-        uint32_t nb = period == 3u ? 3u * MR_WORD_BYTES : MR_WORD_BYTES;
-        for (uint32_t k = 0; k < nb; k++) {
+        /* period 3: three words of four periods */
+        for (uint32_t k = 0; k < 3u * MR_WORD_BYTES; k++) {
             wb[k] = pat[q];
             if (++q == period)
                 q = 0;
         }
-        if (period != 3u)
-            w[1] = w[2] = w[0];
         mr_word *d = (mr_word *)(void *)(p + i);
         mr_word w0 = w[0], w1 = w[1], w2 = w[2];
         uint32_t k = 0;
@@ -214,6 +299,27 @@ void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
         return;
     uint32_t rows = (uint32_t)(rb->row_hi - rb->row_lo);
     uint8_t *row0 = rb->color + (uint32_t)(rb->row_lo - rb->y0) * rb->pitch;
+#if (MR_CFG_FORMATS & MR_FMTBIT_RGB565) && !defined(__OPTIMIZE_SIZE__)
+    {
+        /* RGB565 (never dithered) over whole words of contiguous rows:
+         * the pixel as store_px packs it, in every 16-bit lane; depth all
+         * ones (the same number of bytes: 16-bit depth per pixel) */
+        uint32_t bytes = rows * rb->pitch;
+        mr_z16_t *z0 = rb->depth != NULL
+                           ? rb->depth + (uint32_t)(rb->row_lo - rb->y0) * (uint32_t)w
+                           : NULL;
+        if (rb->format == MR_FMT_RGB565 && rb->pitch == 2u * (uint32_t)w &&
+            bytes % MR_WORD_BYTES == 0 && ((uintptr_t)row0 % MR_WORD_BYTES) == 0 &&
+            (rb->depth == NULL || ((uintptr_t)z0 % MR_WORD_BYTES) == 0)) {
+            uint32_t v = ((rgb[0] & 0xF8u) << 8) | ((rgb[1] & 0xFCu) << 3) | (rgb[2] >> 3);
+            fill_words((mr_word *)(void *)row0, bytes / MR_WORD_BYTES,
+                       (mr_word)v * (~(mr_word)0 / 0xFFFFu));
+            if (rb->depth != NULL)
+                fill_words((mr_word *)(void *)z0, bytes / MR_WORD_BYTES, ~(mr_word)0);
+            return;
+        }
+    }
+#endif
     int n = rb->format == MR_FMT_GRAY4 ? 2 : rb->format == MR_FMT_MONO1 ? 8 : 1;
     if ((rb->format == MR_FMT_RGB565 || rb->format == MR_FMT_RGB565_BE ||
          rb->format == MR_FMT_RGB888 || !(rb->flags & MR_RF_DITHER)) &&
@@ -279,15 +385,6 @@ void mr_format_unpack(int f, const void *rowp, int x, uint8_t rgb[3])
 /* ------------------------------------------------------------------ */
 /* Spans                                                                */
 /* ------------------------------------------------------------------ */
-/* MR_LANES64: 64-bit registers (host builds) step two 32-bit pixel
- * values in one add (span_px). */
-#ifndef MR_LANES64
-#if UINTPTR_MAX > 0xFFFFFFFFu
-#define MR_LANES64 1
-#else
-#define MR_LANES64 0
-#endif
-#endif
 
 typedef struct span {
     uint8_t *row;
@@ -790,8 +887,8 @@ static MR_SETUP_INLINE int16_t side_init(edda *e, const mr_bvert *tp, const mr_b
 }
 
 /* Sets t up at the first row >= rb->row_lo; 0 when nothing is drawn. */
-static int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a, const mr_bvert *b,
-                     const mr_bvert *c)
+static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a,
+                                     const mr_bvert *b, const mr_bvert *c)
 {
     const mr_bvert *prov = c;
     /* the vertices sorted by y: top T, middle M, bottom B; odd: (T, M, B)
@@ -946,6 +1043,68 @@ static inline __attribute__((always_inline)) void row_span(
     fn(s);
 }
 
+/* The side switches of row y (y == t->lsw or t->hsw), applied to t as
+ * tri_rows_t's row loop applies them to its locals: the plane values
+ * move along the row to the new lower edge's bound, their steps to its
+ * sq (st = gy + gx sq). A flat plane's gradients are 0 (tri_setup), so
+ * every plane moves. */
+static __attribute__((noinline)) void tri_switch(tri_st *t, int y)
+{
+    if (y == t->lsw) {
+        const edda *e = &t->L[1];
+        uint32_t dq = (uint32_t)e->q - (uint32_t)t->L[0].q;
+        uint32_t dsq = (uint32_t)e->sq - (uint32_t)t->L[0].sq;
+        t->zl += t->gxz * dq;
+        t->stz += t->gxz * dsq;
+        for (int k = 0; k < 3; k++) {
+            t->cl[k] += t->gxc[k] * dq;
+            t->stc[k] += t->gxc[k] * dsq;
+        }
+        t->ql += t->gxq * dq;
+        t->stq += t->gxq * dsq;
+        t->L[0] = *e;
+        t->lsw = -1;
+    }
+    if (y == t->hsw) {
+        t->H[0] = t->H[1];
+        t->hsw = -1;
+    }
+}
+
+/* Steps t to its next row (one-row visits): the row loop's step, on t.
+ * Out of line: inlined, its loads of t would be merged with the row
+ * loop's (dead) ones above the span and held across it. */
+static __attribute__((noinline)) void tri_step_one(tri_st *t)
+{
+    int32_t q = t->L[0].q + t->L[0].sq, r = t->L[0].r - t->L[0].sr;
+    uint32_t zl = t->zl + t->stz, ql = t->ql + t->stq;
+    uint32_t c0 = t->cl[0] + t->stc[0], c1 = t->cl[1] + t->stc[1], c2 = t->cl[2] + t->stc[2];
+    if (r < 0) {
+        r += t->L[0].D;
+        q++;
+        zl += t->gxz;
+        ql += t->gxq;
+        c0 += t->gxc[0];
+        c1 += t->gxc[1];
+        c2 += t->gxc[2];
+    }
+    t->L[0].q = q;
+    t->L[0].r = r;
+    t->zl = zl;
+    t->ql = ql;
+    t->cl[0] = c0;
+    t->cl[1] = c1;
+    t->cl[2] = c2;
+    int32_t hq = t->H[0].q + t->H[0].sq, hr = t->H[0].r + t->H[0].sr;
+    if (hr >= t->H[0].D) {
+        hr -= t->H[0].D;
+        hq++;
+    }
+    t->H[0].q = hq;
+    t->H[0].r = hr;
+    t->next_row++;
+}
+
 /* Draws rows t->next_row .. min(t->row1, rb->row_hi - 1) and leaves t at
  * the row after them. Instanced by pixel format (fmt >= 0: the span is
  * inlined; fmt < 0: through fn), depth test, smooth colour and
@@ -959,9 +1118,16 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     int row0 = t->next_row, row1 = t->row1;
     if (row1 > rb->row_hi - 1)
         row1 = rb->row_hi - 1;
-    if (one)
+    if (one) {
         row1 = row0; /* the caller checked: a single row is drawn */
-    int lsw = t->lsw, hsw = t->hsw;
+        /* a one-row visit keeps its state in t: switches first (there),
+         * then only the row's values are loaded, and t steps after the
+         * span (tri_step_one); the row loop's switches and steps below
+         * are off */
+        if (row0 == t->lsw || row0 == t->hsw)
+            tri_switch(t, row0);
+    }
+    int lsw = one ? -1 : t->lsw, hsw = one ? -1 : t->hsw;
     const int lsw0 = lsw, hsw0 = hsw;
     int nsw = next_switch(lsw, hsw); /* one compare per row for both */
     span s;
@@ -987,7 +1153,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         zrow = rb->depth + band_row * zpitch;
 
     for (int y = row0; y <= row1; y++) {
-        if (y == nsw) { /* a side switches to its second edge here (side_init) */
+        if (!one && y == nsw) { /* a side switches to its second edge here (side_init) */
             if (y == lsw) {
                 /* the plane values move along the row to the new edge's
                  * bound, their steps to its sq (st = gy + gx sq) */
@@ -1031,33 +1197,35 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         /* the plane values at (lo, y) */
         const uint32_t z = zl, q0 = ql, c0s = cl0, c1s = cl1, c2s = cl2;
         /* to row y + 1: x = lo moves by sq, or sq + 1 */
-        l0q += l0sq; /* ceil form: N = q D - r, 0 <= r < D */
-        l0r -= l0sr;
-        zl += stz;
-        if (persp || smooth) {
-            cl0 += stc0;
-            cl1 += stc1;
-            cl2 += stc2;
-        }
-        if (persp)
-            ql += stq;
-        if (l0r < 0) {
-            l0r += l0D;
-            l0q++;
-            zl += gxz;
+        if (!one) {
+            l0q += l0sq; /* ceil form: N = q D - r, 0 <= r < D */
+            l0r -= l0sr;
+            zl += stz;
             if (persp || smooth) {
-                cl0 += gxc0;
-                cl1 += gxc1;
-                cl2 += gxc2;
+                cl0 += stc0;
+                cl1 += stc1;
+                cl2 += stc2;
             }
             if (persp)
-                ql += gxq;
-        }
-        h0q += h0sq;
-        h0r += h0sr;
-        if (h0r >= h0D) {
-            h0r -= h0D;
-            h0q++;
+                ql += stq;
+            if (l0r < 0) {
+                l0r += l0D;
+                l0q++;
+                zl += gxz;
+                if (persp || smooth) {
+                    cl0 += gxc0;
+                    cl1 += gxc1;
+                    cl2 += gxc2;
+                }
+                if (persp)
+                    ql += gxq;
+            }
+            h0q += h0sq;
+            h0r += h0sr;
+            if (h0r >= h0D) {
+                h0r -= h0D;
+                h0q++;
+            }
         }
         /* no lo < 0 clamp: a pixel x of a non-empty span has its centre
          * in the closed triangle, 16 x + 8 >= min x_q4 >= 0, so x >= 0;
@@ -1138,6 +1306,11 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         if (fmt < 0 ? zrow != 0 : ztest)
             zrow += zpitch;
     }
+    if (one) {
+        if (row0 < t->row1) /* else done: the state is dead */
+            tri_step_one(t);
+        return;
+    }
     t->next_row = (int16_t)(row1 + 1);
     t->zl = zl;
     t->ql = ql;
@@ -1180,44 +1353,65 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
 #define MR_ROWS_FULL 1
 #endif
 #endif
-#if MR_ROWS_FULL
-#define MR_ROWS_565(t, rb, zt, sm, pe)                                        \
-    do {                                                                      \
-        if (one)                                                              \
-            tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 1, 0);               \
-        else                                                                  \
-            tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 0, 0);               \
-    } while (0)
-#else
+#if !MR_ROWS_FULL
 #define MR_ROWS_565(t, rb, zt, sm, pe) tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 0, 0)
 #endif
+/* MR_ROWS_ONE: a visit that draws a single RGB565 row (1-row bands, the
+ * last row of a band) has instances of its own without the row loop, in
+ * a function of their own (tri_rows_one): such a visit pays neither the
+ * row loop's set-up nor the full instances' register saves. */
+#if MR_ROWS_FULL && (MR_CFG_FORMATS & MR_FMTBIT_RGB565)
+#define MR_ROWS_ONE 1
+#else
+#define MR_ROWS_ONE 0
+#endif
+#if MR_ROWS_ONE
+static inline int tri_one_row(const tri_st *t, const mr_rband *rb)
+{
+    /* the band's last row first: always so with 1-row bands */
+    return rb->format == MR_FMT_RGB565 &&
+           (t->next_row >= rb->row_hi - 1 || t->next_row >= t->row1);
+}
+
+/* one function per mode (4 persp + 2 ztest + smooth; persp implies
+ * smooth: modes 4 and 6 do not occur, they take mode 0's), each saving
+ * only the registers its instance uses */
+#define MR_ROW1(m, zt, sm, pe)                                                \
+    static void tri_row1_##m(tri_st *t, const mr_rband *rb)                   \
+    {                                                                         \
+        tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 1, 0);                   \
+    }
+MR_ROW1(0, 0, 0, 0)
+MR_ROW1(1, 0, 1, 0)
+MR_ROW1(2, 1, 0, 0)
+MR_ROW1(3, 1, 1, 0)
+MR_ROW1(5, 0, 1, 1)
+MR_ROW1(7, 1, 1, 1)
+#undef MR_ROW1
+static void (*const mr_row1[8])(tri_st *t, const mr_rband *rb) = {
+    tri_row1_0, tri_row1_1, tri_row1_2, tri_row1_3,
+    tri_row1_0, tri_row1_5, tri_row1_0, tri_row1_7};
+
+static inline __attribute__((always_inline)) void tri_rows_one(tri_st *t, const mr_rband *rb)
+{
+    mr_row1[t->mode & 7u](t, rb);
+}
+#endif
+
+/* Rows of a visit (with MR_ROWS_ONE: one not drawing a single RGB565
+ * row, tri_one_row). */
 static void tri_rows(tri_st *t, const mr_rband *rb)
 {
 #if MR_CFG_FORMATS & MR_FMTBIT_RGB565
 #if MR_ROWS_FULL
     if (rb->format == MR_FMT_RGB565) {
-        /* a visit that draws a single row (1-row bands, the last row of a
-         * band): an instance without the row loop */
-        int one = t->next_row >= t->row1 || t->next_row >= rb->row_hi - 1;
-        /* one jump on the mode */
-        if (one) {
-            switch (t->mode) {
-            case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 1, 0); break;
-            case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 1, 0); break;
-            case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 1, 0); break;
-            case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 1, 0); break;
-            case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 1, 0); break;
-            default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 1, 0); break;
-            }
-        } else {
-            switch (t->mode) {
-            case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 0, 0); break;
-            case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 0, 0); break;
-            case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 0, 0); break;
-            case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 0, 0); break;
-            case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 0, 0); break;
-            default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 0, 0); break;
-            }
+        switch (t->mode) {
+        case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 0, 0); break;
+        case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 0, 0); break;
+        case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 0, 0); break;
+        case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 0, 0); break;
+        case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 0, 0); break;
+        default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 0, 0); break;
         }
         return;
     }
@@ -1240,12 +1434,17 @@ static void tri_rows(tri_st *t, const mr_rband *rb)
         tri_rows_t(t, rb, -1, 0, t->smooth, 0, 0, fn);
 }
 
-void mr_raster_tri(const mr_rband *rb, const mr_bvert *a, const mr_bvert *b,
-                   const mr_bvert *c)
+/* Rows of a visit. */
+static inline __attribute__((always_inline)) void tri_visit_rows(tri_st *t,
+                                                                 const mr_rband *rb)
 {
-    tri_st t;
-    if (tri_setup(&t, rb, a, b, c))
-        tri_rows(&t, rb);
+#if MR_ROWS_ONE
+    if (tri_one_row(t, rb)) {
+        tri_rows_one(t, rb);
+        return;
+    }
+#endif
+    tri_rows(t, rb);
 }
 
 uint32_t mr_raster_tcache_entry_bytes(void)
@@ -1259,6 +1458,39 @@ void mr_raster_tcache_reset(mr_tcache *tc)
     for (uint32_t k = 0; k < tc->n; k++)
         e[k].tag = 0;
     tc->stored = 0;
+}
+
+/* A cached visit of t set up (or kept) for this band: draws its rows;
+ * the entry is freed when the triangle ends here (the visit draws up to
+ * row min(row1, row_hi - 1), tri_rows_t). */
+static inline __attribute__((always_inline)) void tri_visit_cached(tri_st *t,
+                                                                   const mr_rband *rb)
+{
+    if (t->row1 < rb->row_hi)
+        t->tag = 0; /* done */
+    tri_visit_rows(t, rb);
+}
+
+/* Sets t up for this band with cache tag `tag` (0: none) and visits it
+ * (evicting the slot's triangle, which is then set up afresh when it
+ * comes back: the same pixels either way). The one copy of the setup;
+ * it ends in its own tail-called visit. */
+static __attribute__((noinline)) void tri_setup_visit(const mr_rband *rb, tri_st *t,
+                                                      uint32_t tag, const mr_bvert *a,
+                                                      const mr_bvert *b, const mr_bvert *c)
+{
+    t->tag = 0;
+    if (!tri_setup(t, rb, a, b, c))
+        return;
+    t->tag = tag;
+    tri_visit_cached(t, rb);
+}
+
+void mr_raster_tri(const mr_rband *rb, const mr_bvert *a, const mr_bvert *b,
+                   const mr_bvert *c)
+{
+    tri_st t;
+    tri_setup_visit(rb, &t, 0, a, b, c);
 }
 
 /* Without a cache (out of line: its tri_st stays off the cached path's
@@ -1278,15 +1510,9 @@ void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
     }
     tri_st *t = (tri_st *)tc->mem + (id & (tc->n - 1u)); /* n: a power of two */
     if (t->tag != id + 1u || t->next_row != rb->row_lo || t->rflags != rb->flags) {
-        /* set up in the slot (evicting its triangle, which is then set up
-         * afresh when it comes back: the same pixels either way) */
-        const mr_bvert *a = bv + (p->v[0] & MR_BV_MASK), *b = bv + p->v[1], *c = bv + p->v[2];
-        t->tag = 0;
-        if (!tri_setup(t, rb, a, b, c))
-            return;
-        t->tag = id + 1u;
+        tri_setup_visit(rb, t, id + 1u, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1],
+                        bv + p->v[2]);
+        return;
     }
-    tri_rows(t, rb);
-    if (t->next_row > t->row1)
-        t->tag = 0; /* done */
+    tri_visit_cached(t, rb);
 }
