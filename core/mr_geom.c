@@ -26,6 +26,18 @@ typedef struct vref {
     uint16_t index;       /* array index when pv == NULL */
 } vref;
 
+/* i % 3 (vertex number -> slot of the assembly ring). Without a hardware
+ * divide (a call of ~50 instructions) i < 2^16 takes floor(i / 3) =
+ * (i 43691) >> 17, exact for every i < 2^16 (i 43691 < 2^32). */
+static inline unsigned mod3(unsigned i)
+{
+#if MR_SOFT_DIV
+    if (i < 0x10000u)
+        return i - 3u * ((i * 43691u) >> 17);
+#endif
+    return i % 3u;
+}
+
 void mr_geom_begin_pass(mr_ctx *ctx)
 {
     ctx->in_begin = 0;
@@ -82,11 +94,79 @@ static void project(const mr_ctx *ctx, const mr_q16_t c[4], mr_pproj *p)
      * prepared once) */
     int64_t r;
     mr_divisor dw = mr_divisor_prep(w), d2w = mr_divisor_x2(&dw);
-    p->x_q4 = clamp_u16(mr_sdiv64_by(&dw, (((int64_t)c[0] + w) * W8 + half), w, &r),
-                        W8 * 2 > 65535 ? 65535 : W8 * 2);
-    p->y_q4 = clamp_u16(mr_sdiv64_by(&dw, ((w - (int64_t)c[1]) * H8 + half), w, &r),
-                        H8 * 2 > 65535 ? 65535 : H8 * 2);
+    int64_t px = (int64_t)c[0] + w, py = w - (int64_t)c[1];
+#if MR_MUL32_ONLY
+    /* W8, H8 < 2^19: a factor in [0, 2^32) takes the inline 32x32->64
+     * product (the common inside point), else the generic one */
+    px = (uint64_t)px <= 0xFFFFFFFFu ? (int64_t)mr_umul64((uint32_t)px, (uint32_t)W8)
+                                     : px * W8;
+    py = (uint64_t)py <= 0xFFFFFFFFu ? (int64_t)mr_umul64((uint32_t)py, (uint32_t)H8)
+                                     : py * H8;
+#else
+    px *= W8;
+    py *= H8;
+#endif
+    p->x_q4 = clamp_u16(mr_sdiv64_by(&dw, px + half, w, &r), W8 * 2 > 65535 ? 65535 : W8 * 2);
+    p->y_q4 = clamp_u16(mr_sdiv64_by(&dw, py + half, w, &r), H8 * 2 > 65535 ? 65535 : H8 * 2);
     p->z16 = clamp_u16(mr_sdiv64_by(&d2w, (((int64_t)c[2] + w) * 65535 + w), 2 * w, &r), 65535);
+    mr_invw(w, &dw, p);
+}
+
+#if MR_SOFT_DIV
+/* mr_udiv64_by(v, n) for a quotient below 2^20: its first digit (bits
+ * 31..20) is 0, so the partial remainder after it is h 2^12 + (l >> 20)
+ * (< dn, hence no overflow); the last two digits as there. */
+static inline uint32_t udiv_q20(const mr_divisor *v, uint64_t n)
+{
+    uint32_t h = (uint32_t)(n >> 32), l = (uint32_t)n;
+    if (v->s != 0) {
+        h = (h << v->s) | (l >> (32u - v->s));
+        l <<= v->s;
+    }
+    h = (h << 12) | (l >> 20);
+    uint32_t q = mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
+    return q | mr_div_digit(v, &h, l & 0xFFu, 8);
+}
+#endif
+
+/* project() of an inside point (outcode 0; w: clip[3], or 1 where that
+ * is 0, as project() takes it; W8, H8: the viewport * 8, xmax, ymax: its
+ * clamps): 0 <= c + w <= 2w and 0 <= w - y <= 2w bound x_q4 to [0, 2 W8]
+ * (floor(w/2) < w), y_q4 to [0, 2 H8] and z16 to [0, 65535], so only the
+ * Q12.4 limit remains to clamp; the same integers as project(). */
+static inline __attribute__((always_inline)) void project_in(const mr_q16_t clip[4], int64_t w,
+                                                             int64_t W8, int64_t H8,
+                                                             uint16_t xmax, uint16_t ymax,
+                                                             mr_pproj *p)
+{
+    int64_t r, half = w / 2;
+#if MR_MUL32_ONLY
+    /* c + w and w - y in [0, 2^32 - 2] (w < 2^31), W8, H8 < 2^19 */
+    int64_t px = (int64_t)mr_umul64((uint32_t)(clip[0] + w), (uint32_t)W8);
+    int64_t py = (int64_t)mr_umul64((uint32_t)(w - clip[1]), (uint32_t)H8);
+#else
+    int64_t px = ((int64_t)clip[0] + w) * W8, py = (w - (int64_t)clip[1]) * H8;
+#endif
+    /* one prepared divisor for the four quotients (project()) */
+    mr_divisor dw = mr_divisor_prep(w), d2w = mr_divisor_x2(&dw);
+#if MR_SOFT_DIV
+    /* numerators >= 0 with quotients <= 2 W8, 2 H8 (< 2^20) and 65535:
+     * udiv_q20, when both divisors are prepared (2 w < 2^31) */
+    if (d2w.dn != 0) {
+        uint32_t ux = udiv_q20(&dw, (uint64_t)(px + half));
+        uint32_t uy = udiv_q20(&dw, (uint64_t)(py + half));
+        p->x_q4 = (uint16_t)(ux > xmax ? xmax : ux);
+        p->y_q4 = (uint16_t)(uy > ymax ? ymax : uy);
+        p->z16 = (uint16_t)udiv_q20(&d2w, (uint64_t)(((int64_t)clip[2] + w) * 65535 + w));
+        mr_invw(w, &dw, p);
+        return;
+    }
+#endif
+    int64_t qx = mr_sdiv64_by(&dw, px + half, w, &r);
+    int64_t qy = mr_sdiv64_by(&dw, py + half, w, &r);
+    p->x_q4 = (uint16_t)(qx > xmax ? xmax : qx);
+    p->y_q4 = (uint16_t)(qy > ymax ? ymax : qy);
+    p->z16 = (uint16_t)mr_sdiv64_by(&d2w, ((int64_t)clip[2] + w) * 65535 + w, 2 * w, &r);
     mr_invw(w, &dw, p);
 }
 
@@ -130,6 +210,37 @@ static inline __attribute__((always_inline)) void xform3(const mr_q16_t m9[9],
     out[1] = t1;
     out[2] = t2;
 }
+
+#if MR_MUL32_ONLY
+/* xform3 for a normal matrix with an element m = 0 (dp->nmat_zeros),
+ * the same sums; an element 2^16 (1) adds v itself: */
+static void xform3_skip0(const mr_q16_t m9[9], const mr_q16_t v[3], mr_q16_t out[3])
+{
+    /* one row at a time, an m = 0 element's term (0 in both sums)
+     * skipped: normal matrices of axis-aligned model-views are mostly
+     * zeros, and each product is ~20 instructions here. The low sum is
+     * < 3 2^16 + 2^15. */
+    mr_q16_t t[3];
+    for (int r = 0; r < 3; r++) {
+        int64_t hi = 0;
+        uint32_t lo = 0;
+        for (int j = 0; j < 3; j++) {
+            mr_q16_t m = m9[r * 3 + j];
+            if (m == MR_Q16_ONE) {
+                hi += v[j]; /* p = v 2^16: p >> 16 = v, low 16 bits 0 */
+            } else if (m != 0) {
+                int64_t p = mr_smul64(m, v[j]);
+                hi += p >> 16;
+                lo += (uint32_t)p & 0xFFFFu;
+            }
+        }
+        t[r] = mr_sat32(hi + ((lo + 0x8000u) >> 16));
+    }
+    out[0] = t[0];
+    out[1] = t[1];
+    out[2] = t[2];
+}
+#endif
 
 /* ------------------------------------------------------------------ */
 /* Attributes and lighting                                              */
@@ -540,7 +651,9 @@ static void line(mr_ctx *ctx, const vref *a, const vref *b)
         (void)mr_line_bin(ctx, wa, wb, ra, rb, prov_second);
 }
 
-static void point(mr_ctx *ctx, const vref *a)
+/* out of line: assemble's frame sits on the deepest stack path (the
+ * clipper's, under tri()) */
+static __attribute__((noinline)) void point(mr_ctx *ctx, const vref *a)
 {
     ctx->stats.prims_in++;
     if (a->p->outcode)
@@ -602,7 +715,7 @@ static void assemble(mr_ctx *ctx, int mode, unsigned i, get_fn get, void *src)
             line(ctx, get(src, i - 1), get(src, i));
         break;
     case MR_TRIANGLES:
-        if (i % 3u == 2u)
+        if (mod3(i) == 2u)
             tri(ctx, get(src, i - 2), get(src, i - 1), get(src, i));
         break;
     case MR_TRIANGLE_STRIP:
@@ -632,13 +745,13 @@ typedef struct imm_src {
 
 static mr_pvert *imm_slot(mr_ctx *ctx, unsigned i)
 {
-    return i == 0 ? &ctx->imm_first : &ctx->imm[i % MR_IMM_KEEP];
+    return i == 0 ? &ctx->imm_first : &ctx->imm[MR_IMM_KEEP == 3 ? mod3(i) : i % MR_IMM_KEEP];
 }
 
 static const vref *imm_get(void *src, unsigned i)
 {
     imm_src *s = (imm_src *)src;
-    vref *r = &s->refs[i == 0 ? 0 : 1 + i % MR_IMM_KEEP];
+    vref *r = &s->refs[i == 0 ? 0 : 1 + (MR_IMM_KEEP == 3 ? mod3(i) : i % MR_IMM_KEEP)];
     mr_pvert *pv = imm_slot(s->ctx, i);
     r->p = &pv->p;
     r->pv = pv;
@@ -812,8 +925,13 @@ static __attribute__((noinline)) mr_vcache_entry *cache_miss(mr_ctx *ctx, uint16
     ctx->stats.vertices_transformed++;
     e->key = (uint16_t)(index + 1u);
     e->p.outcode = mr_clip_outcode(clip);
-    if (e->p.outcode == 0)
-        project(ctx, clip, &e->p);
+    if (e->p.outcode == 0) {
+        /* outcode 0 with w <= 0: w = 0 and x = y = z = 0, w = 1 in project() */
+        int64_t W8 = (int64_t)ctx->tgt.width_px * 8, H8 = (int64_t)ctx->tgt.height_px * 8;
+        project_in(clip, clip[3] < 1 ? 1 : clip[3], W8, H8,
+                   (uint16_t)(W8 * 2 > 65535 ? 65535 : W8 * 2),
+                   (uint16_t)(H8 * 2 > 65535 ? 65535 : H8 * 2), &e->p);
+    }
     e->p.bin[0] = e->p.bin[1] = MR_NO_VERT;
     return e;
 }
@@ -824,12 +942,26 @@ static __attribute__((noinline)) mr_vcache_entry *cache_miss(mr_ctx *ctx, uint16
 static const vref *arr_get(void *src, unsigned i)
 {
     arr_src *s = (arr_src *)src;
-    unsigned r = (i == 0) ? 0 : 1 + i % 3u;
+    unsigned r = (i == 0) ? 0 : 1 + mod3(i);
     if (r == 0 && s->refs[0].p != NULL)
         return &s->refs[0]; /* fans and loops keep their first vertex */
     uint16_t index = (uint16_t)(s->indices ? s->indices[i] : s->first + i);
     mr_vcache_entry *e = cache_get(s->ctx, index);
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+    /* field by field: a 14-byte struct of 2-byte alignment is a memcpy
+     * call where unaligned word access traps (Armv6-M) */
+    mr_pproj *d = &s->proj[r];
+    d->x_q4 = e->p.x_q4;
+    d->y_q4 = e->p.y_q4;
+    d->z16 = e->p.z16;
+    d->invw_m = e->p.invw_m;
+    d->invw_e = e->p.invw_e;
+    d->outcode = e->p.outcode;
+    d->bin[0] = e->p.bin[0];
+    d->bin[1] = e->p.bin[1];
+#else
     s->proj[r] = e->p;
+#endif
     s->slot[r] = (uint16_t)(e - s->ctx->vcache);
     s->refs[r].p = &s->proj[r];
     s->refs[r].pv = NULL;
@@ -850,6 +982,14 @@ static void arr_writeback(arr_src *s)
         s->refs[r].p = NULL;
     }
 }
+
+#if MR_MUL32_ONLY
+/* One term m obj[j] >> s of a prepared clip row (draw_prep), ns = 32 - s. */
+typedef struct clip_term {
+    int32_t m;
+    uint8_t j, s, ns;
+} clip_term;
+#endif
 
 /* What an indexed MR_TRIANGLES draw call reads per vertex and per
  * triangle, from state that no call inside the draw can change. */
@@ -872,6 +1012,16 @@ typedef struct draw_prep {
     uint8_t normalize;        /* MR_NORMALIZE */
     uint8_t light_dir;        /* mr_light_all_directional() */
     uint8_t area32;           /* xmax, ymax <= 32767: 32-bit window areas */
+#if MR_MUL32_ONLY
+    /* xp's terms with m != 0 (row r: t[tn[r - 1]] .. t[tn[r] - 1], tn[-1]
+     * = 0), when halves_ok: every term shift s and row shift f in
+     * [1, 31] (ns, nf: 32 - s, 32 - f), so each shift is one of 32-bit
+     * halves (clip_w1_halves) */
+    clip_term t[12];
+    uint8_t tn[4], f[4], nf[4];
+    uint8_t halves_ok;
+    uint8_t nmat_zeros;       /* ctx->nmat has an element 0 (xform3_skip0) */
+#endif
 } draw_prep;
 
 static unsigned keep_code(const mr_ctx *ctx, int64_t area)
@@ -901,6 +1051,37 @@ static void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
     dp->normalize = (uint8_t)MR_ENABLED(ctx, MR_NORMALIZE);
     dp->light_dir = (uint8_t)(dp->lit_arr && mr_light_all_directional(ctx));
     dp->area32 = (uint8_t)(dp->xmax <= 32767 && dp->ymax <= 32767);
+#if MR_MUL32_ONLY
+    dp->halves_ok = dp->xp_ok;
+    unsigned n = 0;
+    dp->tn[3] = 0;
+    for (int r = 0; dp->xp_ok && r < 4; r++) {
+        for (int j = 0; j < 3; j++) {
+            if (dp->xp.m[r][j] == 0)
+                continue;
+            unsigned sh = dp->xp.sh[r][j];
+            if (sh < 1u || sh > 31u)
+                dp->halves_ok = 0;
+            dp->t[n].m = dp->xp.m[r][j];
+            dp->t[n].j = (uint8_t)j;
+            dp->t[n].s = (uint8_t)sh;
+            dp->t[n].ns = (uint8_t)(32u - sh);
+            n++;
+        }
+        dp->tn[r] = (uint8_t)n;
+        unsigned f = dp->xp.f[r];
+        if (f < 1u || f > 31u)
+            dp->halves_ok = 0;
+        dp->f[r] = (uint8_t)f;
+        dp->nf[r] = (uint8_t)(32u - f);
+    }
+    if (n == 12u) /* nothing to skip: mr_matrix_clip_w1 (clip_w1_rows) */
+        dp->halves_ok = 0;
+    dp->nmat_zeros = 0;
+    for (int i = 0; i < 9; i++)
+        if (ctx->nmat[i] == 0)
+            dp->nmat_zeros = 1;
+#endif
 }
 
 /* mr_clip_outcode of (x, y, z, w) passed by value (the values stay in
@@ -912,6 +1093,61 @@ static __attribute__((noinline)) uint8_t outcode4(mr_q16_t x, mr_q16_t y, mr_q16
     return mr_clip_outcode(c);
 }
 
+#if MR_MUL32_ONLY
+/* mr_matrix_clip_w1 for a 32-bit-product multiplier: the same integers,
+ * one row at a time (the 64-bit products are ~20 instructions each and
+ * do not all fit the eight low registers), a term with m = 0 (a dropped
+ * element, sh = 0: the term is 0) skipped; matrices from perspective and
+ * axis-aligned model-views drop about half of them. */
+static __attribute__((noinline)) void clip_w1_rows(const draw_prep *dp, const mr_q16_t obj[3],
+                                                   mr_q16_t clip[4])
+{
+    const mr_clipprep *xp = &dp->xp;
+    if (dp->tn[3] == 12u) { /* no m = 0: the unrolled form is shorter */
+        mr_matrix_clip_w1(xp, obj, clip);
+        return;
+    }
+    for (int r = 0; r < 4; r++) {
+        int64_t acc = xp->k[r];
+        for (int j = 0; j < 3; j++) {
+            if (xp->m[r][j] != 0)
+                acc += mr_smul64(xp->m[r][j], obj[j]) >> xp->sh[r][j];
+        }
+        clip[r] = mr_sat32(acc >> xp->f[r]);
+    }
+}
+#endif
+
+#if MR_MUL32_ONLY
+/* clip_w1_rows with dp->halves_ok: the same integers. A term's
+ * floor(p / 2^s), 1 <= s <= 31, has the halves ph >> s and
+ * (pl >> s) | (ph << (32 - s)); the row's sum v (|v| < 2^63, see
+ * mr_matrix_clip_w1) is kept as uint64 (wraps back to v); v >> f likewise,
+ * in int32 exactly when its high half is the low half's sign, else
+ * saturated by the high half's sign (mr_sat32). */
+static __attribute__((noinline)) void clip_w1_halves(const draw_prep *dp, const mr_q16_t obj[3],
+                                                     mr_q16_t clip[4])
+{
+    const clip_term *tp = dp->t;
+    for (int r = 0; r < 4; r++) {
+        uint64_t acc = (uint64_t)dp->xp.k[r];
+        for (const clip_term *te = dp->t + dp->tn[r]; tp != te; tp++) {
+            int64_t p = mr_smul64(tp->m, obj[tp->j]);
+            uint32_t pl = (uint32_t)p, ph = (uint32_t)(p >> 32);
+            unsigned sh = tp->s;
+            uint32_t ql = (pl >> sh) | (ph << tp->ns);
+            uint32_t qh = (uint32_t)((int32_t)ph >> sh);
+            acc += ((uint64_t)qh << 32) | ql;
+        }
+        uint32_t lo = (uint32_t)acc, hi = (uint32_t)(acc >> 32);
+        unsigned f = dp->f[r];
+        uint32_t rl = (lo >> f) | (hi << dp->nf[r]);
+        int32_t rh = (int32_t)hi >> f;
+        clip[r] = rh == ((int32_t)rl >> 31) ? (int32_t)rl : rh < 0 ? INT32_MIN : INT32_MAX;
+    }
+}
+#endif
+
 /* cache_miss for 3-component vertices through the prepared matrix: the
  * same clip coordinates, outcode and projection. */
 static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep *dp,
@@ -919,16 +1155,32 @@ static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep
 {
     /* e: the slot of index */
     mr_q16_t clip[4];
+#if MR_MUL32_ONLY
+    if (dp->halves_ok)
+        clip_w1_halves(dp, dp->vptr + (uint32_t)index * dp->vstride, clip);
+    else
+        clip_w1_rows(dp, dp->vptr + (uint32_t)index * dp->vstride, clip);
+#else
     mr_matrix_clip_w1(&dp->xp, dp->vptr + (uint32_t)index * dp->vstride, clip);
+#endif
     ctx->stats.vertices_transformed++;
     e->key = (uint16_t)(index + 1u);
     e->p.bin[0] = e->p.bin[1] = MR_NO_VERT;
     /* -w <= c <= w as one unsigned compare of c + w against 2w (w > 0;
      * int64: no wrap); anything else takes the full outcode */
     int64_t w = clip[3];
+#if MR_MUL32_ONLY
+    /* the same tests in uint32: for 0 < w < 2^31 and int32 c, c + w in
+     * [0, 2^32 - 2] stays itself, and a negative c + w wraps to at least
+     * 2^31 + w > 2 w */
+    uint32_t uw = (uint32_t)w, w2 = 2u * uw;
+    if (w > 0 && (uint32_t)clip[0] + uw <= w2 && (uint32_t)clip[1] + uw <= w2 &&
+        (uint32_t)clip[2] + uw <= w2) {
+#else
     uint64_t w2 = (uint64_t)(2 * w);
     if (w > 0 && (uint64_t)(clip[0] + w) <= w2 && (uint64_t)(clip[1] + w) <= w2 &&
         (uint64_t)(clip[2] + w) <= w2) {
+#endif
         e->p.outcode = 0;
     } else {
         e->p.outcode = outcode4(clip[0], clip[1], clip[2], clip[3]);
@@ -936,25 +1188,7 @@ static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep
             return;
         w = 1; /* outcode 0 with w <= 0: w = 0 and x = y = z = 0 (project) */
     }
-    /* project() of an inside point: 0 <= c + w <= 2w and 0 <= w - y <= 2w
-     * bound x_q4 to [0, 2 W8] (floor(w/2) < w), y_q4 to [0, 2 H8] and
-     * z16 to [0, 65535], so only the Q12.4 limit remains to clamp */
-    int64_t r, half = w / 2;
-#if MR_MUL32_ONLY
-    /* c + w and w - y in [0, 2^32 - 2] (w < 2^31), W8, H8 < 2^19 */
-    int64_t px = (int64_t)mr_umul64((uint32_t)(clip[0] + w), (uint32_t)dp->W8);
-    int64_t py = (int64_t)mr_umul64((uint32_t)(w - clip[1]), (uint32_t)dp->H8);
-#else
-    int64_t px = ((int64_t)clip[0] + w) * dp->W8, py = (w - (int64_t)clip[1]) * dp->H8;
-#endif
-    /* one prepared divisor for the four quotients (project()) */
-    mr_divisor dw = mr_divisor_prep(w), d2w = mr_divisor_x2(&dw);
-    int64_t qx = mr_sdiv64_by(&dw, px + half, w, &r);
-    int64_t qy = mr_sdiv64_by(&dw, py + half, w, &r);
-    e->p.x_q4 = (uint16_t)(qx > dp->xmax ? dp->xmax : qx);
-    e->p.y_q4 = (uint16_t)(qy > dp->ymax ? dp->ymax : qy);
-    e->p.z16 = (uint16_t)mr_sdiv64_by(&d2w, ((int64_t)clip[2] + w) * 65535 + w, 2 * w, &r);
-    mr_invw(w, &dw, &e->p);
+    project_in(clip, w, dp->W8, dp->H8, dp->xmax, dp->ymax, &e->p);
 }
 
 static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep *dp,
@@ -968,7 +1202,12 @@ static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep
         if (bi == MR_NO_VERT)
             return bi;
         mr_q16_t n[3], col[4];
-        xform3(ctx->nmat, dp->nptr + index * dp->nstride, n);
+#if MR_MUL32_ONLY
+        if (dp->nmat_zeros)
+            xform3_skip0(ctx->nmat, dp->nptr + index * dp->nstride, n);
+        else
+#endif
+            xform3(ctx->nmat, dp->nptr + index * dp->nstride, n);
         if (dp->normalize)
             normalize_q16(n);
         ctx->stats.vertices_lit++;
@@ -1083,13 +1322,14 @@ MR_HOT int tri_fast(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e0,
     return 0;
 }
 
-/* Triangle i / 3 through the private copies (assemble, write-back). */
+/* Triangle i / 3 through the private copies (assemble, write-back).
+ * i is a multiple of 3 and no copy is live on entry (every write-back
+ * clears them all), so vertices i and i + 1 would assemble nothing and
+ * write nothing back: only vertex i + 2 is assembled. */
 static __attribute__((noinline)) void tri_copies(mr_ctx *ctx, arr_src *s, unsigned i)
 {
-    for (unsigned j = i; j < i + 3u; j++) {
-        assemble(ctx, MR_TRIANGLES, j, arr_get, s);
-        arr_writeback(s);
-    }
+    assemble(ctx, MR_TRIANGLES, i + 2u, arr_get, s);
+    arr_writeback(s);
 }
 
 /* The MR_TRIANGLES loop of draw_indexed with dp (3-component vertices,
@@ -1110,8 +1350,10 @@ MR_HOT void tri_at(mr_ctx *ctx, const draw_prep *dp, arr_src *s, const uint16_t 
     const unsigned m = MR_VCACHE_SIZE - 1u;
     mr_vcache_entry *vc = ctx->vcache;
     mr_vcache_entry *e0 = &vc[x0 & m], *e1 = &vc[x1 & m], *e2 = &vc[x2 & m];
-    int h0 = e0->key == (uint16_t)(x0 + 1u), h1 = e1->key == (uint16_t)(x1 + 1u);
-    int h2 = e2->key == (uint16_t)(x2 + 1u);
+    /* x < vertex_count <= 65535 (draw_indexed's check): x + 1 is the key
+     * without truncation */
+    int h0 = e0->key == x0 + 1u, h1 = e1->key == x1 + 1u;
+    int h2 = e2->key == x2 + 1u;
     if (!(h0 & h1 & h2)) {
         if (e0 == e1 || e1 == e2 || e0 == e2) {
             tri_copies(ctx, s, p ? (unsigned)(p - s->indices) : i);

@@ -482,12 +482,74 @@ typedef struct mr_bprim {
 
 /* Reserve n consecutive vertex slots; returns the first index, or
  * MR_NO_VERT (and sets ctx->bin_full) when the pass is full. */
-uint16_t mr_bin_alloc_verts(mr_ctx *ctx, unsigned n);
-mr_bvert *mr_bin_vert(mr_ctx *ctx, uint16_t i);
+static inline uint16_t mr_bin_alloc_verts(mr_ctx *ctx, unsigned n);
+static inline mr_bvert *mr_bin_vert(mr_ctx *ctx, uint16_t i);
 /* Append a primitive; returns 0, or -1 when full (sets ctx->bin_full). */
-int mr_bin_push(mr_ctx *ctx, unsigned kind, uint16_t v0, uint16_t v1, uint16_t v2);
+static inline int mr_bin_push(mr_ctx *ctx, unsigned kind, uint16_t v0, uint16_t v1,
+                              uint16_t v2);
 /* Append a state record if `flags` differs from the last one binned. */
-int mr_bin_state(mr_ctx *ctx, uint32_t flags);
+static inline int mr_bin_state(mr_ctx *ctx, uint32_t flags);
+
+/* The four above, inline (20-40 instructions per binned triangle and per
+ * lit vertex as calls). Vertex slots (MR_BIN_VERT_BYTES each) from the
+ * start of the pass's bytes upwards, primitive records
+ * (MR_BIN_PRIM_BYTES) from its end downwards, record i at end - (i + 1)
+ * MR_BIN_PRIM_BYTES; the pass is full when a request would make them
+ * overlap (vn <= bin_vcap, pn <= bin_pcap: the products stay below
+ * 2^32). */
+static inline int mr__bin_fits(const mr_ctx *ctx, uint32_t vn, uint32_t pn)
+{
+    return vn <= ctx->bin_vcap && pn <= ctx->bin_pcap &&
+           vn * MR_BIN_VERT_BYTES + pn * MR_BIN_PRIM_BYTES <= ctx->bin_bytes;
+}
+
+static inline uint16_t mr_bin_alloc_verts(mr_ctx *ctx, unsigned n)
+{
+    uint32_t vn = (uint32_t)ctx->bin_vn + n;
+    if (ctx->bin_full || !mr__bin_fits(ctx, vn, ctx->bin_pn)) {
+        ctx->bin_full = 1;
+        return MR_NO_VERT;
+    }
+    uint16_t first = ctx->bin_vn;
+    ctx->bin_vn = (uint16_t)vn;
+    return first;
+}
+
+static inline mr_bvert *mr_bin_vert(mr_ctx *ctx, uint16_t i)
+{
+    MR_ASSERT(i < ctx->bin_vn);
+    return (mr_bvert *)ctx->tgt.bin + i;
+}
+
+static inline int mr_bin_push(mr_ctx *ctx, unsigned kind, uint16_t v0, uint16_t v1,
+                              uint16_t v2)
+{
+    uint32_t pn = (uint32_t)ctx->bin_pn + 1u;
+    if (ctx->bin_full || !mr__bin_fits(ctx, ctx->bin_vn, pn)) {
+        ctx->bin_full = 1;
+        return -1;
+    }
+    uint8_t *end = (uint8_t *)ctx->tgt.bin + ctx->bin_bytes;
+    mr_bprim *p = (mr_bprim *)(void *)(end - pn * MR_BIN_PRIM_BYTES);
+    p->v[0] = (uint16_t)((kind << MR_BK_SHIFT) | (v0 & MR_BV_MASK));
+    p->v[1] = v1;
+    p->v[2] = v2;
+    ctx->bin_pn = (uint16_t)pn;
+    if (kind != MR_BK_STATE)
+        ctx->stats.prims_binned++;
+    return 0;
+}
+
+static inline int mr_bin_state(mr_ctx *ctx, uint32_t flags)
+{
+    if (flags == ctx->raster_flags)
+        return 0;
+    if (mr_bin_push(ctx, MR_BK_STATE, 0, (uint16_t)(flags & 0xFFFFu),
+                    (uint16_t)(flags >> 16)) != 0)
+        return -1;
+    ctx->raster_flags = flags;
+    return 0;
+}
 /* Primitive i of this pass, in submission order. */
 const mr_bprim *mr_bin_prim(const mr_ctx *ctx, uint16_t i);
 void mr_bin_reset(mr_ctx *ctx);

@@ -646,6 +646,35 @@ int mr_light_all_directional(const mr_ctx *ctx)
     return 1;
 }
 
+/* k b exactly for a light factor k (Q16, usually in [0, 1)): with a
+ * 32-bit-product multiplier, 0 <= k < 2^16 takes two products of the
+ * halves of b = bh 2^16 + bl (k bl < 2^32, |k bh| < 2^31) instead of
+ * mr_smul64's four. */
+static inline int64_t mr__mul_k(int32_t k, int32_t b)
+{
+#if MR_MUL32_ONLY
+    if ((uint32_t)k < 0x10000u) {
+        int32_t bh = b >> 16;
+        uint32_t bl = (uint32_t)b & 0xFFFFu;
+        return (int64_t)(k * bh) * 65536 + (int64_t)((uint32_t)k * bl);
+    }
+#endif
+    return mr_smul64(k, b);
+}
+
+/* mr__mul_k out of line for the two lighting loops: mr_light_vertex's
+ * frame sits on the deepest stack path (under the clipper), and nine
+ * inline copies would add ~220 bytes to it on Armv6-M (~100 to
+ * mr_light_vertex_dir's); the call is still far below __aeabi_lmul's. */
+#if MR_MUL32_ONLY
+static __attribute__((noinline)) int64_t mr__mul_k_call(int32_t k, int32_t b)
+{
+    return mr__mul_k(k, b);
+}
+#else
+#define mr__mul_k_call mr__mul_k
+#endif
+
 /* mr_light_vertex with every enabled light directional without a spot
  * and the infinite viewer: its loop with l = vp, h = half_inf and the
  * weight w = 1 (attenuation applies to positional lights only). */
@@ -686,9 +715,9 @@ void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
         if (nl <= 0)
             continue;
         k = mr__rsh_sat(nl, 30);
-        acc0 += mr_smul64(k, pr[3]);
-        acc1 += mr_smul64(k, pr[4]);
-        acc2 += mr_smul64(k, pr[5]);
+        acc0 += mr__mul_k_call(k, pr[3]);
+        acc1 += mr__mul_k_call(k, pr[4]);
+        acc2 += mr__mul_k_call(k, pr[5]);
         if ((L->spec_on & (1u << face)) == 0)
             continue;
         if (shin == 0) {
@@ -703,9 +732,9 @@ void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
             else
                 k = mr__spec_big(k, shin, MR_Q16_ONE, 0, 0);
         }
-        acc0 += mr_smul64(k, pr[6]);
-        acc1 += mr_smul64(k, pr[7]);
-        acc2 += mr_smul64(k, pr[8]);
+        acc0 += mr__mul_k_call(k, pr[6]);
+        acc1 += mr__mul_k_call(k, pr[7]);
+        acc2 += mr__mul_k_call(k, pr[8]);
     }
     out[0] = mr__clamp01(mr__rsh_sat(acc0, 16));
     out[1] = mr__clamp01(mr__rsh_sat(acc1, 16));
@@ -836,9 +865,9 @@ void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
             acc1 += (int64_t)pr[1] * 65536;
             acc2 += (int64_t)pr[2] * 65536;
         } else {
-            acc0 += (int64_t)w * pr[0];
-            acc1 += (int64_t)w * pr[1];
-            acc2 += (int64_t)w * pr[2];
+            acc0 += mr__mul_k_call(w, pr[0]);
+            acc1 += mr__mul_k_call(w, pr[1]);
+            acc2 += mr__mul_k_call(w, pr[2]);
         }
 
         /* diffuse: w * max(n.l, 0) * light diffuse * material diffuse */
@@ -848,9 +877,9 @@ void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
         k = mr__rsh_sat(nl, 30);
         if (!wone)
             k = mr_mul_q16(w, k);
-        acc0 += (int64_t)k * pr[3];
-        acc1 += (int64_t)k * pr[4];
-        acc2 += (int64_t)k * pr[5];
+        acc0 += mr__mul_k_call(k, pr[3]);
+        acc1 += mr__mul_k_call(k, pr[4]);
+        acc2 += mr__mul_k_call(k, pr[5]);
 
         /* specular: w * max(n.h, 0)^shininess * specular products */
         if ((L->spec_on & (1u << face)) == 0)
@@ -902,9 +931,9 @@ void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
                                  sdq != 0 ? L->spot_exponent : 0);
             }
         }
-        acc0 += (int64_t)k * pr[6];
-        acc1 += (int64_t)k * pr[7];
-        acc2 += (int64_t)k * pr[8];
+        acc0 += mr__mul_k_call(k, pr[6]);
+        acc1 += mr__mul_k_call(k, pr[7]);
+        acc2 += mr__mul_k_call(k, pr[8]);
     }
 
     out[0] = mr__clamp01(mr__rsh_sat(acc0, 16));

@@ -461,11 +461,24 @@ void mr_matrix_clip(const mr_ctx *ctx, const mr_q16_t obj[4], mr_q16_t clip[4])
     const int32_t o0 = obj[0], o1 = obj[1], o2 = obj[2], o3 = obj[3];
     for (r = 0; r < 4; r++) {
         /* a dropped element has m = 0 and sh = 0 (clipmat_from): its term
-         * is 0 without a test */
+         * is 0 without a test (with one where products are calls of ~20
+         * instructions: MR_MUL32_ONLY) */
+#if MR_MUL32_ONLY
+        int64_t acc = 0;
+        if (c->m[r] != 0)
+            acc += mr_smul64(c->m[r], o0) >> c->sh[r];
+        if (c->m[4 + r] != 0)
+            acc += mr_smul64(c->m[4 + r], o1) >> c->sh[4 + r];
+        if (c->m[8 + r] != 0)
+            acc += mr_smul64(c->m[8 + r], o2) >> c->sh[8 + r];
+        if (c->m[12 + r] != 0)
+            acc += mr_smul64(c->m[12 + r], o3) >> c->sh[12 + r];
+#else
         int64_t acc = (mr_smul64(c->m[r], o0) >> c->sh[r]) +
                       (mr_smul64(c->m[4 + r], o1) >> c->sh[4 + r]) +
                       (mr_smul64(c->m[8 + r], o2) >> c->sh[8 + r]) +
                       (mr_smul64(c->m[12 + r], o3) >> c->sh[12 + r]);
+#endif
         int f = c->f[r];
         if (f > 0)
             t[r] = mr_sat32((acc + ((int64_t)1 << (f - 1))) >> f);
