@@ -105,6 +105,46 @@
 #endif
 #endif
 
+/** Row loop instances (mr_raster.c): 1 inlines the RGB565 pixel loop into
+ * the row loop for every depth / smooth / perspective mode, and gives a
+ * visit that draws one row (1-row bands, a band's last row) instances of
+ * its own without the row loop; 0 inlines only the depth-tested RGB565
+ * modes, once each, the rest going through the span functions. Same
+ * pixels either way. 1 costs about 8 KB of Armv6-M code at -O2 (mr_raster.o
+ * 31.3 KB instead of 23.2 KB) and pays off with short bands and without
+ * depth test (sphere benchmark, x86-64: 1-row bands 3.07 M -> 2.57 M
+ * instructions per frame; full frame within 0.3 %). Default: on, off when
+ * the build optimizes for size (-Os). */
+#ifndef MR_ROWS_FULL
+#ifdef __OPTIMIZE_SIZE__
+#define MR_ROWS_FULL 0
+#else
+#define MR_ROWS_FULL 1
+#endif
+#endif
+
+/** 64-bit registers step two 32-bit pixel values in one add (the RGB565
+ * smooth pixel loop: g with z, r with b) and the clears store two words
+ * at a time. Same pixels; default on where pointers are 64-bit (hosts),
+ * off on 32-bit targets, where it would cost instructions. */
+#ifndef MR_LANES64
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define MR_LANES64 1
+#else
+#define MR_LANES64 0
+#endif
+#endif
+
+/** Largest number of triangle setup cache entries (mr_frame.c; the number
+ * used is the largest power of two that fits). The cache lives in the bin
+ * bytes a pass leaves free, one triangle's setup state per entry
+ * (mr_raster_tcache_entry_bytes()); a triangle that continues below a band
+ * keeps its setup for the next band instead of being set up again. Speed
+ * only: the pixels are the same with any number, 0 included. */
+#ifndef MR_TCACHE_MAX
+#define MR_TCACHE_MAX 64u
+#endif
+
 /** Vertices kept for immediate mode assembly (begin/end). Fixed: fans and
  * loops keep their first vertex, strips the last two. */
 #define MR_IMM_KEEP 3

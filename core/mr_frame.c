@@ -243,12 +243,9 @@ static void index_groups(mr_ctx *ctx, uint8_t *rows)
 /* The free bytes between the vertex slots and the primitive records of a
  * pass hold, when there is room, the rows of every primitive (so that a
  * band skips a primitive without reading its vertices) and then the
- * triangle setup cache, up to MR_TCACHE_MAX entries. Both are only
+ * triangle setup cache, up to MR_TCACHE_MAX entries (mr_config.h). Both are only
  * speed: with a full bin they are absent and the pixels are the same. The
  * layout is the same every time it is asked for in a pass. */
-#ifndef MR_TCACHE_MAX
-#define MR_TCACHE_MAX 64u
-#endif
 typedef char mr_grp_ids_fit[MR_BIN_GROUPS <= 255 ? 1 : -1]; /* grp_order, grp_live: uint8_t */
 static void tcache_of(mr_ctx *ctx, mr_tcache *tc, uint8_t **rows)
 {

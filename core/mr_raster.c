@@ -142,15 +142,7 @@ void mr_raster_put(const mr_rband *rb, int x, int y, uint8_t r, uint8_t g, uint8
     }
 }
 
-/* MR_LANES64: 64-bit registers (host builds) step two 32-bit pixel
- * values in one add (span_px), and the clears store two words at a time. */
-#ifndef MR_LANES64
-#if UINTPTR_MAX > 0xFFFFFFFFu
-#define MR_LANES64 1
-#else
-#define MR_LANES64 0
-#endif
-#endif
+/* MR_LANES64, MR_ROWS_FULL: mr_config.h */
 
 /* Machine words for the clears (byte-aliasing stores). */
 typedef uintptr_t __attribute__((may_alias)) mr_word;
@@ -1340,19 +1332,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     }
 }
 
-/* Row loop instances. MR_ROWS_FULL (default: on unless the build
- * optimizes for size, -Os): RGB565 with every depth / smooth / perspective
- * mode inlined, each also as a one-row visit without the row loop. Off:
- * only the depth-tested RGB565 modes (smooth, flat, perspective) are
- * inlined, in one instance each; the rest go through the span functions.
- * The pixels are the same either way. */
-#ifndef MR_ROWS_FULL
-#ifdef __OPTIMIZE_SIZE__
-#define MR_ROWS_FULL 0
-#else
-#define MR_ROWS_FULL 1
-#endif
-#endif
+/* Row loop instances: MR_ROWS_FULL (mr_config.h). */
 #if !MR_ROWS_FULL
 #define MR_ROWS_565(t, rb, zt, sm, pe) tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 0, 0)
 #endif

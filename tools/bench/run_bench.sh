@@ -101,7 +101,7 @@ echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 cat $TAB
 echo
 echo "24 KB configuration (sphere, 10-row bands, bin of $BINB bytes so that context + bands + bin"
-echo "= $RAM24 bytes): $TOT24 instructions per frame in $PASS24 geometry passes."
+echo "= $RAM24 bytes): $TOT24 instructions per frame in $PASS24 geometry pass(es)."
 echo
 echo "SPI wire time of a 320x240 RGB565 frame at 62.5 MHz: $SPI ms."
 echo
