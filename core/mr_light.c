@@ -675,6 +675,31 @@ static __attribute__((noinline)) int64_t mr__mul_k_call(int32_t k, int32_t b)
 #define mr__mul_k_call mr__mul_k
 #endif
 
+/* The normal of the lit face: n, or -n for the back face (saturated). */
+static inline void mr__face_normal(const mr_q16_t n_in[3], int back, int32_t n[3])
+{
+    if (back) {
+        n[0] = mr__neg_sat(n_in[0]);
+        n[1] = mr__neg_sat(n_in[1]);
+        n[2] = mr__neg_sat(n_in[2]);
+    } else {
+        n[0] = n_in[0];
+        n[1] = n_in[1];
+        n[2] = n_in[2];
+    }
+}
+
+/* The vertex colour from the Q32 sums: clamped to [0, 1], alpha the
+ * material's diffuse alpha (GL). */
+static inline void mr__light_result(int64_t acc0, int64_t acc1, int64_t acc2,
+                                    const mr_material_state *mat, mr_q16_t out[4])
+{
+    out[0] = mr__clamp01(mr__rsh_sat(acc0, 16));
+    out[1] = mr__clamp01(mr__rsh_sat(acc1, 16));
+    out[2] = mr__clamp01(mr__rsh_sat(acc2, 16));
+    out[3] = mr__clamp01(mat->diffuse[3]);
+}
+
 /* mr_light_vertex with every enabled light directional without a spot
  * and the infinite viewer: its loop with l = vp, h = half_inf and the
  * weight w = 1 (attenuation applies to positional lights only). */
@@ -689,15 +714,7 @@ void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
     int32_t n[3];
     int64_t acc0, acc1, acc2; /* Q32 */
 
-    if (back) {
-        n[0] = mr__neg_sat(n_in[0]);
-        n[1] = mr__neg_sat(n_in[1]);
-        n[2] = mr__neg_sat(n_in[2]);
-    } else {
-        n[0] = n_in[0];
-        n[1] = n_in[1];
-        n[2] = n_in[2];
-    }
+    mr__face_normal(n_in, back, n);
     acc0 = (int64_t)mat->scene[0] * 65536;
     acc1 = (int64_t)mat->scene[1] * 65536;
     acc2 = (int64_t)mat->scene[2] * 65536;
@@ -736,10 +753,7 @@ void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
         acc1 += mr__mul_k_call(k, pr[7]);
         acc2 += mr__mul_k_call(k, pr[8]);
     }
-    out[0] = mr__clamp01(mr__rsh_sat(acc0, 16));
-    out[1] = mr__clamp01(mr__rsh_sat(acc1, 16));
-    out[2] = mr__clamp01(mr__rsh_sat(acc2, 16));
-    out[3] = mr__clamp01(mat->diffuse[3]);
+    mr__light_result(acc0, acc1, acc2, mat, out);
 }
 
 void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
@@ -759,15 +773,7 @@ void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
     int have_v, have_e = 0;
     int i;
 
-    if (back) {
-        n[0] = mr__neg_sat(n_in[0]);
-        n[1] = mr__neg_sat(n_in[1]);
-        n[2] = mr__neg_sat(n_in[2]);
-    } else {
-        n[0] = n_in[0];
-        n[1] = n_in[1];
-        n[2] = n_in[2];
-    }
+    mr__face_normal(n_in, back, n);
     /* V = eye / w, divided on first use when w is not 1 (or 0) */
     V[0] = eye[0];
     V[1] = eye[1];
@@ -936,8 +942,5 @@ void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
         acc2 += mr__mul_k_call(k, pr[8]);
     }
 
-    out[0] = mr__clamp01(mr__rsh_sat(acc0, 16));
-    out[1] = mr__clamp01(mr__rsh_sat(acc1, 16));
-    out[2] = mr__clamp01(mr__rsh_sat(acc2, 16));
-    out[3] = mr__clamp01(mat->diffuse[3]);
+    mr__light_result(acc0, acc1, acc2, mat, out);
 }

@@ -11,6 +11,7 @@
  */
 #ifndef MR_TEST_H
 #define MR_TEST_H
+#include <stdint.h>
 #include <stdio.h>
 
 static int mr_test_passed, mr_test_failed, mr_test_case_bad;
@@ -48,6 +49,22 @@ static void mr_test_run(const char *name, void (*fn)(void))
     }
 }
 #define MR_RUN(fn) mr_test_run(#fn, fn)
+
+/* Seeded generators shared by the randomized cases (each test keeps its
+ * own state, so its sequence does not depend on the other tests):
+ * xorshift64* and a 64-bit LCG giving the high 31 bits. */
+static inline uint64_t mr_test_xorshift64s(uint64_t *state)
+{
+    *state ^= *state >> 12;
+    *state ^= *state << 25;
+    *state ^= *state >> 27;
+    return *state * 2685821657736338717ull;
+}
+static inline uint32_t mr_test_lcg31(uint64_t *state)
+{
+    *state = *state * 6364136223846793005ull + 1442695040888963407ull;
+    return (uint32_t)(*state >> 33);
+}
 
 static void mr_test_case(const char *name, int ok)
 {

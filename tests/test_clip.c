@@ -14,11 +14,7 @@
 
 /* deterministic random numbers */
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
-static uint32_t rnd(void)
-{
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (uint32_t)(rng_state >> 33);
-}
+static uint32_t rnd(void) { return mr_test_lcg31(&rng_state); }
 /* uniform in [lo, hi] */
 static int32_t rnd_range(int32_t lo, int32_t hi)
 {

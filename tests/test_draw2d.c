@@ -13,11 +13,7 @@
 #include "mr_testutil.h"
 
 static uint64_t rng_state = 0xC0FFEE1234567ull;
-static uint32_t rnd(void)
-{
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (uint32_t)(rng_state >> 33);
-}
+static uint32_t rnd(void) { return mr_test_lcg31(&rng_state); }
 static int32_t rnd_range(int32_t lo, int32_t hi)
 {
     uint64_t span = (uint64_t)((int64_t)hi - lo) + 1u;

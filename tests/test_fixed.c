@@ -12,13 +12,7 @@
 
 /* xorshift64* - deterministic random numbers */
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
-static uint64_t rnd64(void)
-{
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return rng_state * 2685821657736338717ull;
-}
+static uint64_t rnd64(void) { return mr_test_xorshift64s(&rng_state); }
 static int32_t rnd32(void) { return (int32_t)(uint32_t)(rnd64() >> 32); }
 /* random int32 with a random magnitude (log-uniform-ish) */
 static int32_t rnd32_mag(void)

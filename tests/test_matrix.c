@@ -18,13 +18,7 @@ static mr_ctx ctx;
 static const double PI = 3.14159265358979323846;
 
 static uint64_t rng_state = 0x2545F4914F6CDD1Dull;
-static uint64_t rnd64(void)
-{
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return rng_state * 2685821657736338717ull;
-}
+static uint64_t rnd64(void) { return mr_test_xorshift64s(&rng_state); }
 /* uniform double in [lo, hi) */
 static double urand(double lo, double hi)
 {

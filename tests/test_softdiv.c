@@ -15,13 +15,7 @@
 #include "mr_test.h"
 
 static uint64_t rng_state = 0x2545F4914F6CDD1Dull;
-static uint64_t rnd64(void)
-{
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return rng_state * 2685821657736338717ull;
-}
+static uint64_t rnd64(void) { return mr_test_xorshift64s(&rng_state); }
 static uint32_t rnd32(void) { return (uint32_t)(rnd64() >> 32); }
 /* below n (n >= 1), biased towards both ends */
 static uint32_t rnd_below(uint32_t n)
