@@ -62,21 +62,25 @@ $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/fuzz/fuzz_%.o $(FUZZ_SIM_OBJ) $(FUZZ_CORE_OB
 
 # Each harness for FUZZ_SECONDS on a scratch copy of its seed corpus (the
 # committed fuzz/corpus/ is not modified); the run stops at the first crash.
-fuzz: $(FUZZ_BINS)
-	$(Q)fail=0; for h in $(FUZZ_HARNESSES); do \
-		mkdir -p $(FUZZ_BUILD)/corpus/$$h $(FUZZ_BUILD)/artifacts/$$h; \
-		echo "== fuzz $$h for $(FUZZ_SECONDS) s"; rc=0; \
-		$(FUZZ_BUILD)/$$h $(FUZZ_OPTS) -max_total_time=$(FUZZ_SECONDS) \
-			$$(test -f fuzz/$$h.dict && echo -dict=fuzz/$$h.dict) \
-			-artifact_prefix=$(CURDIR)/$(FUZZ_BUILD)/artifacts/$$h/ \
-			$(FUZZ_BUILD)/corpus/$$h fuzz/corpus/$$h \
-			$$(test -d fuzz/regress/$$h && echo fuzz/regress/$$h) \
-			> $(FUZZ_BUILD)/$$h.log 2>&1 || rc=$$?; \
-		grep -E '^(stat::|#[0-9]+ *DONE|==[0-9]+==ERROR|SUMMARY|.*fuzz check failed)' \
-			$(FUZZ_BUILD)/$$h.log | head -n 20; \
-		if [ $$rc -ne 0 ]; then fail=1; tail -n 40 $(FUZZ_BUILD)/$$h.log; \
-			echo "fuzz $$h: FAILED (status $$rc), inputs in $(FUZZ_BUILD)/artifacts/$$h/"; fi; \
-	done; exit $$fail
+# One target per harness (fuzz-run-<harness>), so `make -jN fuzz` runs N
+# harnesses at once; each prints its summary when it ends.
+FUZZ_RUNS := $(FUZZ_HARNESSES:%=fuzz-run-%)
+.PHONY: $(FUZZ_RUNS)
+fuzz: $(FUZZ_RUNS)
+$(FUZZ_RUNS): fuzz-run-%: $(FUZZ_BUILD)/%
+	$(Q)h=$*; mkdir -p $(FUZZ_BUILD)/corpus/$$h $(FUZZ_BUILD)/artifacts/$$h; rc=0; \
+	$(FUZZ_BUILD)/$$h $(FUZZ_OPTS) -max_total_time=$(FUZZ_SECONDS) \
+		$$(test -f fuzz/$$h.dict && echo -dict=fuzz/$$h.dict) \
+		-artifact_prefix=$(CURDIR)/$(FUZZ_BUILD)/artifacts/$$h/ \
+		$(FUZZ_BUILD)/corpus/$$h fuzz/corpus/$$h \
+		$$(test -d fuzz/regress/$$h && echo fuzz/regress/$$h) \
+		> $(FUZZ_BUILD)/$$h.log 2>&1 || rc=$$?; \
+	out=$$({ echo "== fuzz $$h for $(FUZZ_SECONDS) s"; \
+	grep -E '^(stat::|#[0-9]+ *DONE|==[0-9]+==ERROR|SUMMARY|.*fuzz check failed)' \
+		$(FUZZ_BUILD)/$$h.log | head -n 20; \
+	if [ $$rc -ne 0 ]; then tail -n 40 $(FUZZ_BUILD)/$$h.log; \
+		echo "fuzz $$h: FAILED (status $$rc), inputs in $(FUZZ_BUILD)/artifacts/$$h/"; fi; }); \
+	printf '%s\n' "$$out"; exit $$rc
 
 # The replay of fuzz/regress/<harness>/ and fuzz/corpus/<harness>/ in
 # `make test`: fuzz/replay.c + the harness, built like the other tests
