@@ -411,35 +411,53 @@ static inline __attribute__((always_inline)) void span_px(
         (void)y;
 #if MR_LANES64
         if (smooth) {
-            /* two channels per 64-bit register: g above z, r above b.
-             * A low lane holds the exact plane value of each pixel drawn
-             * (z in [0, 2^30), b in [0, 2^24): see plane; perspective
+            /* r above g in one 64-bit register (32-bit lanes), b alone
+             * as b 2^21, z alone.
+             * Lanes: the low lane g holds the exact plane value of each
+             * pixel drawn (colours in [0, 2^24): see plane; perspective
              * colours lie between their segment ends in [0, 2^24)), and
              * from such a value plus the sign-extended step the next
              * pixel's value (congruent mod 2^32, in the same range) is
              * reached without a carry or borrow: the sum lies in
-             * [-2^31, 2^31 + 2^30), where only one value is congruent.
-             * So the high lanes step exactly as the 32-bit g and r did
-             * (a carry after the last pixel is never used). */
-            uint64_t gz = ((uint64_t)g << 32) | z;
-            const uint64_t dgz = ((uint64_t)dg << 32) + (uint64_t)(int64_t)(int32_t)dz;
-            uint64_t rb = ((uint64_t)r << 32) | b;
-            const uint64_t drb = ((uint64_t)dr << 32) + (uint64_t)(int64_t)(int32_t)db;
+             * [-2^31, 2^31 + 2^24), where only one value is congruent.
+             * So the high lane r steps exactly as the 32-bit r did (a
+             * carry after the last pixel is never used).
+             * b: two pixels of a span are both covered, so the true
+             * difference of their b lies in (-2^24, 2^24) and is the
+             * sign-extended 32-bit step (the one value congruent to it
+             * mod 2^32 in [-2^31, 2^31)): bs is b 2^21 exactly, below
+             * 2^45, at every pixel drawn.
+             * Pixel: with m = rg & (r bits 19..23 | g bits 18..23),
+             * m (2^27 + 2^13 + 1) mod 2^64 is the sum of r's five bits at
+             * 51..55, g's six at 45..50, 31..36 and 18..23 (r's other
+             * copies are shifted out): disjoint, so no carries, and bits
+             * 40..44 are 0. Or-ed with bs (b bits 19..23 at 40..44, zero
+             * above 44), bits 40..55 are r5 g6 b5, store_px's RGB565
+             * value: one multiply instead of two shifts and masks. (The
+             * 2^13 term has no use but to make the multiplier dear enough
+             * that the compiler keeps the multiply; the mask is hidden
+             * from it so that it stays in a register, not rebuilt every
+             * pixel.) */
+            uint64_t rg = ((uint64_t)r << 32) | g;
+            const uint64_t drg = ((uint64_t)dr << 32) + (uint64_t)(int64_t)(int32_t)dg;
+            uint64_t bs = (uint64_t)b << 21;
+            const uint64_t dbs = (uint64_t)(int64_t)(int32_t)db << 21;
+            uint64_t mrg = ((uint64_t)0x1Fu << 51) | ((uint64_t)0x3Fu << 18);
+            __asm__("" : "+r"(mrg));
             do {
                 if (ztest) {
                     /* z < 2^30 (plane): the depth is the truncation */
-                    const mr_z16_t zz = (mr_z16_t)((uint32_t)gz >> 14);
+                    const mr_z16_t zz = (mr_z16_t)(z >> 14);
                     if (zz < ze[i]) {
                         ze[i] = zz;
-                        ce[i] = (uint16_t)(((rb >> 40) & 0xF800u) | ((gz >> 45) & 0x7E0u) |
-                                           ((uint32_t)rb >> 19));
+                        ce[i] = (uint16_t)((((rg & mrg) * 0x8002001u) | bs) >> 40);
                     }
                 } else {
-                    ce[i] = (uint16_t)(((rb >> 40) & 0xF800u) | ((gz >> 45) & 0x7E0u) |
-                                       ((uint32_t)rb >> 19));
+                    ce[i] = (uint16_t)((((rg & mrg) * 0x8002001u) | bs) >> 40);
                 }
-                gz += dgz;
-                rb += drb;
+                z += dz;
+                rg += drg;
+                bs += dbs;
             } while (++i != 0);
             return;
         }
@@ -1097,6 +1115,49 @@ static __attribute__((noinline)) void tri_step_one(tri_st *t)
     t->next_row++;
 }
 
+/* MR_ROW_LATE: the row loop steps its walks and sums after the span and
+ * skips the write-back of a triangle that ends in the visit (64-bit
+ * hosts: fewer values live across the pixel loop, -25 K instructions on
+ * the sphere). Armv6-M's allocation of the same loops gets worse with
+ * either (fill +8 %), so there the loop stays as it was. */
+#ifndef MR_ROW_LATE
+#define MR_ROW_LATE MR_LANES64
+#endif
+
+/* The row loop's step to row y + 1 (tri_rows_t's locals): x = lo moves
+ * by sq, or sq + 1. */
+#define MR_ROW_STEP()                                                         \
+    do {                                                                      \
+        l0q += l0sq; /* ceil form: N = q D - r, 0 <= r < D */                 \
+        l0r -= l0sr;                                                          \
+        zl += stz;                                                            \
+        if (persp || smooth) {                                                \
+            cl0 += stc0;                                                      \
+            cl1 += stc1;                                                      \
+            cl2 += stc2;                                                      \
+        }                                                                     \
+        if (persp)                                                            \
+            ql += stq;                                                        \
+        if (l0r < 0) {                                                        \
+            l0r += l0D;                                                       \
+            l0q++;                                                            \
+            zl += gxz;                                                        \
+            if (persp || smooth) {                                            \
+                cl0 += gxc0;                                                  \
+                cl1 += gxc1;                                                  \
+                cl2 += gxc2;                                                  \
+            }                                                                 \
+            if (persp)                                                        \
+                ql += gxq;                                                    \
+        }                                                                     \
+        h0q += h0sq;                                                          \
+        h0r += h0sr;                                                          \
+        if (h0r >= h0D) {                                                     \
+            h0r -= h0D;                                                       \
+            h0q++;                                                            \
+        }                                                                     \
+    } while (0)
+
 /* Draws rows t->next_row .. min(t->row1, rb->row_hi - 1) and leaves t at
  * the row after them. Instanced by pixel format (fmt >= 0: the span is
  * inlined; fmt < 0: through fn), depth test, smooth colour and
@@ -1188,37 +1249,10 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         int32_t hi = h0q;
         /* the plane values at (lo, y) */
         const uint32_t z = zl, q0 = ql, c0s = cl0, c1s = cl1, c2s = cl2;
-        /* to row y + 1: x = lo moves by sq, or sq + 1 */
-        if (!one) {
-            l0q += l0sq; /* ceil form: N = q D - r, 0 <= r < D */
-            l0r -= l0sr;
-            zl += stz;
-            if (persp || smooth) {
-                cl0 += stc0;
-                cl1 += stc1;
-                cl2 += stc2;
-            }
-            if (persp)
-                ql += stq;
-            if (l0r < 0) {
-                l0r += l0D;
-                l0q++;
-                zl += gxz;
-                if (persp || smooth) {
-                    cl0 += gxc0;
-                    cl1 += gxc1;
-                    cl2 += gxc2;
-                }
-                if (persp)
-                    ql += gxq;
-            }
-            h0q += h0sq;
-            h0r += h0sr;
-            if (h0r >= h0D) {
-                h0r -= h0D;
-                h0q++;
-            }
-        }
+        /* to row y + 1 (MR_ROW_LATE: after the span, so that the row's
+         * values and the next row's are not both live across it) */
+        if (!one && !MR_ROW_LATE)
+            MR_ROW_STEP();
         /* no lo < 0 clamp: a pixel x of a non-empty span has its centre
          * in the closed triangle, 16 x + 8 >= min x_q4 >= 0, so x >= 0;
          * an empty span (lo > hi) stays empty after the hi clamp */
@@ -1294,6 +1328,8 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                 }
             }
         }
+        if (!one && MR_ROW_LATE)
+            MR_ROW_STEP();
         crow += pitch;
         if (fmt < 0 ? zrow != 0 : ztest)
             zrow += zpitch;
@@ -1303,6 +1339,8 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
             tri_step_one(t);
         return;
     }
+    if (MR_ROW_LATE && row1 >= t->row1)
+        return; /* done: the state is dead (the visit freed its entry) */
     t->next_row = (int16_t)(row1 + 1);
     t->zl = zl;
     t->ql = ql;
@@ -1331,6 +1369,8 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         t->hsw = -1;
     }
 }
+
+#undef MR_ROW_STEP
 
 /* Row loop instances: MR_ROWS_FULL (mr_config.h). */
 #if !MR_ROWS_FULL
