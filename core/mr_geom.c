@@ -1020,6 +1020,7 @@ typedef struct draw_prep {
     clip_term t[12];
     uint8_t tn[4], f[4], nf[4];
     uint8_t halves_ok;
+    uint8_t one_term;         /* halves_ok with one term per row: tn = 1, 2, 3, 4 */
     uint8_t nmat_zeros;       /* ctx->nmat has an element 0 (xform3_skip0) */
 #endif
 } draw_prep;
@@ -1077,6 +1078,8 @@ static void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
     }
     if (n == 12u) /* nothing to skip: mr_matrix_clip_w1 (clip_w1_rows) */
         dp->halves_ok = 0;
+    dp->one_term = (uint8_t)(dp->halves_ok && dp->tn[0] == 1u && dp->tn[1] == 2u &&
+                             dp->tn[2] == 3u && dp->tn[3] == 4u);
     dp->nmat_zeros = 0;
     for (int i = 0; i < 9; i++)
         if (ctx->nmat[i] == 0)
@@ -1129,6 +1132,22 @@ static __attribute__((noinline)) void clip_w1_halves(const draw_prep *dp, const 
                                                      mr_q16_t clip[4])
 {
     const clip_term *tp = dp->t;
+    if (dp->one_term) {
+        for (int r = 0; r < 4; r++, tp++) {
+            int64_t p = mr_smul64(tp->m, obj[tp->j]);
+            uint32_t pl = (uint32_t)p, ph = (uint32_t)(p >> 32);
+            unsigned sh = tp->s;
+            uint32_t ql = (pl >> sh) | (ph << tp->ns);
+            uint32_t qh = (uint32_t)((int32_t)ph >> sh);
+            uint64_t acc = (uint64_t)dp->xp.k[r] + (((uint64_t)qh << 32) | ql);
+            uint32_t lo = (uint32_t)acc, hi = (uint32_t)(acc >> 32);
+            unsigned f = dp->f[r];
+            uint32_t rl = (lo >> f) | (hi << dp->nf[r]);
+            int32_t rh = (int32_t)hi >> f;
+            clip[r] = rh == ((int32_t)rl >> 31) ? (int32_t)rl : rh < 0 ? INT32_MIN : INT32_MAX;
+        }
+        return;
+    }
     for (int r = 0; r < 4; r++) {
         uint64_t acc = (uint64_t)dp->xp.k[r];
         for (const clip_term *te = dp->t + dp->tn[r]; tp != te; tp++) {

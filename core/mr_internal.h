@@ -36,6 +36,20 @@ static inline void mr_set_error(mr_ctx *ctx, int err)
  * inline (not under -Os: the call is smaller). Elsewhere the plain
  * widening multiply. */
 #if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(__OPTIMIZE_SIZE__)
+#ifndef MR_SMUL64_T1
+#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && defined(__OPTIMIZE__)
+#define MR_SMUL64_T1 1
+#else
+#define MR_SMUL64_T1 0
+#endif
+#endif
+#if MR_SMUL64_T1 && !defined(__ARM_ASM_SYNTAX_UNIFIED__)
+#define MR_SMUL64_UNIFIED ".syntax unified\n\t"
+#define MR_SMUL64_DIVIDED "\n\t.syntax divided"
+#else
+#define MR_SMUL64_UNIFIED ""
+#define MR_SMUL64_DIVIDED ""
+#endif
 static inline int64_t mr_smul64(int32_t a, int32_t b)
 {
     /* a = ah 2^16 + al with ah = a >> 16 in [-2^15, 2^15) (GCC's >> of a
@@ -43,6 +57,36 @@ static inline int64_t mr_smul64(int32_t a, int32_t b)
      * products fit int32: |ah bl|, |al bh| <= 2^15 (2^16 - 1) = 2^31 -
      * 2^15, and adding a 16-bit carry (< 2^16) to either stays inside
      * (-2^31, 2^31); |ah bh| <= 2^30. The low word is the 32-bit product. */
+#if MR_SMUL64_T1
+    /* the same steps in Thumb-1 (GCC moves the partial products through
+     * high registers): al, ah, bl, bh; ll = al bl; al bh, ah bl, ah bh in
+     * place; mid, mid2 and hi as below; lo = a b */
+    uint32_t lo = (uint32_t)a, al, ah, bl, bh, ll;
+    __asm__(MR_SMUL64_UNIFIED
+            "uxth  %[al], %[lo]\n\t"
+            "asrs  %[ah], %[lo], #16\n\t"
+            "uxth  %[bl], %[b]\n\t"
+            "asrs  %[bh], %[b], #16\n\t"
+            "mov   %[ll], %[al]\n\t"
+            "muls  %[ll], %[bl], %[ll]\n\t"
+            "muls  %[al], %[bh], %[al]\n\t"
+            "muls  %[bl], %[ah], %[bl]\n\t"
+            "muls  %[ah], %[bh], %[ah]\n\t"
+            "lsrs  %[bh], %[ll], #16\n\t"
+            "adds  %[bl], %[bl], %[bh]\n\t"
+            "uxth  %[bh], %[bl]\n\t"
+            "adds  %[al], %[al], %[bh]\n\t"
+            "asrs  %[bl], %[bl], #16\n\t"
+            "adds  %[ah], %[ah], %[bl]\n\t"
+            "asrs  %[bh], %[al], #16\n\t"
+            "adds  %[ah], %[ah], %[bh]\n\t"
+            "muls  %[lo], %[b], %[lo]" MR_SMUL64_DIVIDED
+            : [lo] "+l"(lo), [al] "=&l"(al), [ah] "=&l"(ah), [bl] "=&l"(bl),
+              [bh] "=&l"(bh), [ll] "=&l"(ll)
+            : [b] "l"(b)
+            : "cc");
+    return (int64_t)(((uint64_t)ah << 32) | lo);
+#else
     uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
     int32_t ah = a >> 16, bh = b >> 16;
     uint32_t ll = al * bl;
@@ -51,11 +95,43 @@ static inline int64_t mr_smul64(int32_t a, int32_t b)
     uint32_t hi = (uint32_t)(ah * bh + (mid >> 16) + (mid2 >> 16));
     uint32_t lo = (uint32_t)a * (uint32_t)b;
     return (int64_t)(((uint64_t)hi << 32) | lo);
+#endif
 }
 /* The exact 64-bit product of two uint32 values (the same four 16x16
  * products, no sign corrections). */
 static inline uint64_t mr_umul64(uint32_t a, uint32_t b)
 {
+#if MR_SMUL64_T1
+    /* the same steps in Thumb-1: ll, al bh, hh = ah bh, ah bl in place,
+     * then mid (in al), mid2 (in ah), hi (in bh), lo (in ah) */
+    uint32_t al, ah, bl, bh, ll;
+    __asm__(MR_SMUL64_UNIFIED
+            "uxth  %[al], %[a]\n\t"
+            "lsrs  %[ah], %[a], #16\n\t"
+            "uxth  %[bl], %[b]\n\t"
+            "lsrs  %[bh], %[b], #16\n\t"
+            "mov   %[ll], %[al]\n\t"
+            "muls  %[ll], %[bl], %[ll]\n\t"
+            "muls  %[al], %[bh], %[al]\n\t"
+            "muls  %[bh], %[ah], %[bh]\n\t"
+            "muls  %[ah], %[bl], %[ah]\n\t"
+            "lsrs  %[bl], %[ll], #16\n\t"
+            "adds  %[al], %[al], %[bl]\n\t"
+            "uxth  %[bl], %[al]\n\t"
+            "adds  %[ah], %[ah], %[bl]\n\t"
+            "lsrs  %[al], %[al], #16\n\t"
+            "adds  %[bh], %[bh], %[al]\n\t"
+            "lsrs  %[al], %[ah], #16\n\t"
+            "adds  %[bh], %[bh], %[al]\n\t"
+            "lsls  %[ah], %[ah], #16\n\t"
+            "uxth  %[ll], %[ll]\n\t"
+            "orrs  %[ah], %[ah], %[ll]" MR_SMUL64_DIVIDED
+            : [al] "=&l"(al), [ah] "=&l"(ah), [bl] "=&l"(bl), [bh] "=&l"(bh),
+              [ll] "=&l"(ll)
+            : [a] "l"(a), [b] "l"(b)
+            : "cc");
+    return ((uint64_t)bh << 32) | ah;
+#else
     uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
     uint32_t ll = al * bl, hh = ah * bh;
     uint32_t mid = al * bh + (ll >> 16);
@@ -63,6 +139,7 @@ static inline uint64_t mr_umul64(uint32_t a, uint32_t b)
     uint32_t lo = (mid2 << 16) | (ll & 0xFFFFu);
     uint32_t hi = hh + (mid >> 16) + (mid2 >> 16);
     return ((uint64_t)hi << 32) | lo;
+#endif
 }
 #else
 static inline int64_t mr_smul64(int32_t a, int32_t b)
@@ -215,8 +292,20 @@ static inline uint32_t mr_udiv64_by(const mr_divisor *v, uint64_t n, uint32_t *r
         h = (h << v->s) | (l >> (32u - v->s));
         l <<= v->s;
     }
-    uint32_t q = mr_div_digit(v, &h, l >> 20, 12) << 20;
-    q |= mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
+    /* a partial remainder h < dn >> 12 gives the digit 0 (h 2^12 + lo <
+     * dn, and the estimate never exceeds the digit): it becomes the next
+     * remainder without the digit's products (small quotients: edge
+     * steps and bounds, most gradients) */
+    const uint32_t dz = v->dn >> 12;
+    uint32_t q = 0;
+    if (h < dz)
+        h = (h << 12) | (l >> 20);
+    else
+        q = mr_div_digit(v, &h, l >> 20, 12) << 20;
+    if (h < dz)
+        h = (h << 12) | ((l >> 8) & 0xFFFu);
+    else
+        q |= mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
     q |= mr_div_digit(v, &h, l & 0xFFu, 8);
     *rem = h >> v->s;
     return q;

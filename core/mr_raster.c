@@ -148,6 +148,33 @@ void mr_raster_put(const mr_rband *rb, int x, int y, uint8_t r, uint8_t g, uint8
 typedef uintptr_t __attribute__((may_alias)) mr_word;
 #define MR_WORD_BYTES ((uint32_t)sizeof(mr_word))
 
+/* MR_ASM_T1: a few hot loops in Thumb-1 assembly (Armv6-M: Cortex-M0/M0+,
+ * where GCC's code for them keeps values on the stack or moves them
+ * through high registers): the depth-tested smooth RGB565 pixel loop,
+ * the two quotient digits of a perspective colour and the word fill of
+ * the clear; the C code elsewhere (also under -O0 and -Os, where GCC
+ * cannot always meet the register constraints), or with -DMR_ASM_T1=0.
+ * Each makes the C code's stores / values exactly. */
+#ifndef MR_ASM_T1
+#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && defined(__OPTIMIZE__) && \
+    !defined(__OPTIMIZE_SIZE__)
+#define MR_ASM_T1 1
+#else
+#define MR_ASM_T1 0
+#endif
+#endif
+#if MR_ASM_T1
+/* GCC reads Thumb-1 inline assembly in divided syntax unless told
+ * otherwise (-masm-syntax-unified); the loops are in unified syntax */
+#ifdef __ARM_ASM_SYNTAX_UNIFIED__
+#define MR_T1_UNIFIED ""
+#define MR_T1_DIVIDED ""
+#else
+#define MR_T1_UNIFIED ".syntax unified\n\t"
+#define MR_T1_DIVIDED "\n\t.syntax divided"
+#endif
+#endif
+
 /* Stores w into the words d[0 .. words). */
 #ifdef __OPTIMIZE_SIZE__
 static void fill_words(mr_word *d, uint32_t words, mr_word w)
@@ -157,6 +184,34 @@ static inline __attribute__((always_inline)) void fill_words(mr_word *d, uint32_
 #endif
 {
     uint32_t k = 0;
+#if MR_ASM_T1
+    if (words >= 20u) {
+        /* 20 words per step: four stores of five registers (r2-r6; r7 is
+         * left alone, GCC's Thumb frame pointer when there is one) */
+        register mr_word *p __asm__("r0") = d;
+        register uint32_t n __asm__("r1") = words;
+        register mr_word v __asm__("r2") = w;
+        __asm__ __volatile__(MR_T1_UNIFIED
+                             "mov   r3, %[v]\n\t"
+                             "mov   r4, %[v]\n\t"
+                             "mov   r5, %[v]\n\t"
+                             "mov   r6, %[v]\n\t"
+                             "subs  %[n], %[n], #20\n"
+                             "1:\n\t"
+                             "stmia %[p]!, {r2, r3, r4, r5, r6}\n\t"
+                             "stmia %[p]!, {r2, r3, r4, r5, r6}\n\t"
+                             "stmia %[p]!, {r2, r3, r4, r5, r6}\n\t"
+                             "stmia %[p]!, {r2, r3, r4, r5, r6}\n\t"
+                             "subs  %[n], %[n], #20\n\t"
+                             "bhs   1b\n\t"
+                             "adds  %[n], %[n], #20" MR_T1_DIVIDED
+                             : [p] "+l"(p), [n] "+l"(n)
+                             : [v] "l"(v)
+                             : "r3", "r4", "r5", "r6", "cc", "memory");
+        d = p; /* n < 20 words left */
+        words = n;
+    }
+#endif
 #if MR_LANES64
     /* two words per store (unaligned 16-byte stores of the host) */
     typedef mr_word __attribute__((vector_size(2 * sizeof(mr_word)), may_alias,
@@ -388,6 +443,54 @@ typedef struct span {
     int dith;
 } span;
 
+#if MR_ASM_T1
+/* span_px's depth-tested smooth RGB565 loop, the same stores: pixels
+ * ce[k], ze[k] for k = n .. -1 (n < 0: at least one pixel), per pixel
+ * zz = z >> 14 against ze[k] (unsigned, 32 bits); if below, ze[k] = zz and
+ * ce[k] = ((r >> 8) & 0xF800) | ((g >> 13) & 0x7E0) | (b >> 19), low 16
+ * bits; then z, r, g, b step by dz, dr, dg, db (mod 2^32). The green
+ * field is taken as the top 6 bits of G = g 2^8 (stepped by dg 2^8: mod
+ * 2^32 the same bits 18..23 of g), (r >> 19) << 11 has the red field's
+ * bits in 11..15 (what strh drops lies above), the byte offset 2 k runs
+ * from 2 n up to 0. Eight low registers (both rows' ends, the offset, z,
+ * r, G, two temporaries), b and the steps in any (high) registers. */
+static inline __attribute__((always_inline)) void span565_zs_t1(
+    uint16_t *ce, mr_z16_t *ze, intptr_t n, uint32_t z, uint32_t dz, uint32_t r, uint32_t g,
+    uint32_t b, uint32_t dr, uint32_t dg, uint32_t db)
+{
+    intptr_t off = n * 2;
+    uint32_t gs = g << 8, dgs = dg << 8, t, u;
+    __asm__ __volatile__(MR_T1_UNIFIED
+                         "1:\n\t"
+                         "ldrh  %[u], [%[ze], %[off]]\n\t"
+                         "lsrs  %[t], %[z], #14\n\t"
+                         "cmp   %[t], %[u]\n\t"
+                         "bhs   2f\n\t"
+                         "strh  %[t], [%[ze], %[off]]\n\t"
+                         "lsrs  %[t], %[r], #19\n\t"
+                         "lsls  %[t], %[t], #11\n\t"
+                         "lsrs  %[u], %[g], #26\n\t"
+                         "lsls  %[u], %[u], #5\n\t"
+                         "orrs  %[t], %[t], %[u]\n\t"
+                         "mov   %[u], %[b]\n\t"
+                         "lsrs  %[u], %[u], #19\n\t"
+                         "orrs  %[t], %[t], %[u]\n\t"
+                         "strh  %[t], [%[ce], %[off]]\n"
+                         "2:\n\t"
+                         "add   %[z], %[dz]\n\t"
+                         "add   %[r], %[dr]\n\t"
+                         "add   %[g], %[dg]\n\t"
+                         "add   %[b], %[db]\n\t"
+                         "adds  %[off], %[off], #2\n\t"
+                         "bne   1b" MR_T1_DIVIDED
+                         : [off] "+l"(off), [z] "+l"(z), [r] "+l"(r), [g] "+l"(gs),
+                           [b] "+h"(b), [t] "=&l"(t), [u] "=&l"(u)
+                         : [ze] "l"(ze), [ce] "l"(ce), [dz] "h"(dz), [dr] "h"(dr),
+                           [dg] "h"(dgs), [db] "h"(db)
+                         : "cc", "memory");
+}
+#endif
+
 /* One span: pixels x0..x1 of a row, z and colours from their values at x0
  * stepped by dz and dr, dg, db (in uint32, wrapping, as the int32 fields
  * of a span always did). Arguments, not a struct: the row loops inline it
@@ -459,6 +562,12 @@ static inline __attribute__((always_inline)) void span_px(
                 rg += drg;
                 bs += dbs;
             } while (++i != 0);
+            return;
+        }
+#endif
+#if MR_ASM_T1
+        if (ztest && smooth) {
+            span565_zs_t1(ce, ze, i, z, dz, r, g, b, dr, dg, db);
             return;
         }
 #endif
@@ -592,6 +701,21 @@ static inline int64_t div_pos(int64_t a, int64_t b)
     return mr_sdiv64(a, b, &r);
 }
 
+#if MR_SOFT_DIV
+/* floor_divmod with b prepared (mr_divisor_prep): the same quotient and
+ * remainder (mr_sdiv64_by) */
+static inline int64_t floor_divmod_by(const mr_divisor *v, int64_t a, int64_t b, int64_t *rem)
+{
+    int64_t r, q = mr_sdiv64_by(v, a, b, &r);
+    if (r < 0) { /* a < 0, inexact */
+        r += b;
+        q--;
+    }
+    *rem = r;
+    return q;
+}
+#endif
+
 /* Exact edge walk. Per row y (centre py = 16 y + 8) an edge p -> q bounds
  * the span by E(x) = dx (py - y0) - dy (16 x + 8 - x0) >= thr (top-left
  * rule: thr 0 for dy < 0, 1 for dy > 0; horizontal edges only limit rows):
@@ -628,12 +752,23 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
         S = 16 * dx;
         D = 16 * dy;
     }
+#if MR_SOFT_DIV
+    /* without a hardware divide both divisions share D's normalization */
+    const mr_divisor vd = mr_divisor_prep(D);
+    int64_t r, sr, sq = floor_divmod_by(&vd, S, D, &sr);
+    if (lower) { /* q = ceil(N / D) = -floor(-N / D), N = q D - r */
+        e->q = (int32_t)-floor_divmod_by(&vd, -N, D, &r);
+    } else {
+        e->q = (int32_t)floor_divmod_by(&vd, N, D, &r);
+    }
+#else
     int64_t r, sr, sq = floor_divmod(S, D, &sr);
     if (lower) { /* q = ceil(N / D) = -floor(-N / D), N = q D - r */
         e->q = (int32_t)-floor_divmod(-N, D, &r);
     } else {
         e->q = (int32_t)floor_divmod(N, D, &r);
     }
+#endif
     e->r = (int32_t)r;
     e->sq = (int32_t)sq;
     e->sr = (int32_t)sr;
@@ -659,7 +794,24 @@ typedef struct pgeo {
     int64_t abx, aby, acx, acy, area, half;
     uint64_t ox, oy; /* 16 xl + 8 - ax, 16 y0 + 8 - ay: P of the first value */
     uint32_t sq;     /* the lower bound's step per row */
+#if MR_SOFT_DIV
+    mr_divisor av;   /* mr_divisor_prep(area), for plane_init's divisions */
+#endif
 } pgeo;
+
+/* The low 64 bits of a b: on targets with 32-bit products only one
+ * 32x32->64 product and the cross terms' low words (no 64x64 library
+ * call); elsewhere the plain product. */
+static inline uint64_t mul64_lo(uint64_t a, uint64_t b)
+{
+#if MR_MUL32_ONLY
+    uint32_t al = (uint32_t)a, ah = (uint32_t)(a >> 32), bl = (uint32_t)b,
+             bh = (uint32_t)(b >> 32);
+    return mr_umul64(al, bl) + ((uint64_t)(ah * bl + al * bh) << 32);
+#else
+    return a * b;
+#endif
+}
 
 /* A plane's x gradient, its value at (xl, y0) (the first row's lower
  * bound) and its step to the next row's bound, gy + gx sq (mod 2^32). */
@@ -677,9 +829,17 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
     int64_t half = g->half, area = g->area;
     nx *= (int64_t)1 << F;
     ny *= (int64_t)1 << F;
+#if MR_SOFT_DIV
+    /* without a hardware divide the planes share the area's normalization
+     * (pgeo.av): mr_sdiv64_by gives div_pos's quotients */
+    int64_t r;
+    int64_t gx = mr_sdiv64_by(&g->av, nx >= 0 ? nx + half : nx - half, area, &r);
+    int64_t gy = mr_sdiv64_by(&g->av, ny >= 0 ? ny + half : ny - half, area, &r);
+#else
     int64_t gx = div_pos(nx >= 0 ? nx + half : nx - half, area);
     int64_t gy = div_pos(ny >= 0 ? ny + half : ny - half, area);
-    uint64_t t = (uint64_t)gx * g->ox + (uint64_t)gy * g->oy;
+#endif
+    uint64_t t = mul64_lo((uint64_t)gx, g->ox) + mul64_lo((uint64_t)gy, g->oy);
     /* the value is kept mod 2^32: of the floor shift t >> 4 (arithmetic)
      * only bits 4..35 of the wrapped sum matter, the logical shift's */
     *gxo = (uint32_t)gx;
@@ -700,9 +860,48 @@ static inline int32_t clamp_colour16(int64_t v)
  * m 2^s < dn) */
 static inline uint32_t frac24(uint32_t m, const mr_divisor *v)
 {
+#if MR_ASM_T1
+    /* the two mr_div_digit steps in Thumb-1 (GCC's code for them moves
+     * values through high registers): per digit est = ((r >> 15) R) >> 19,
+     * x = (r << 12) - est dn (mod 2^32, in [0, 2 dn)), one unsigned
+     * compare-subtract; the second digit's remainder is not needed */
+    uint32_t r = m, d, e, x;
+    __asm__(MR_T1_UNIFIED
+            "lsls  %[r], %[r], %[s]\n\t"
+            "lsrs  %[e], %[r], #15\n\t"
+            "muls  %[e], %[R], %[e]\n\t"
+            "lsrs  %[e], %[e], #19\n\t"
+            "mov   %[x], %[e]\n\t"
+            "muls  %[x], %[dn], %[x]\n\t"
+            "lsls  %[r], %[r], #12\n\t"
+            "subs  %[r], %[r], %[x]\n\t"
+            "cmp   %[r], %[dn]\n\t"
+            "blo   1f\n\t"
+            "subs  %[r], %[r], %[dn]\n\t"
+            "adds  %[e], %[e], #1\n"
+            "1:\n\t"
+            "lsls  %[d], %[e], #12\n\t"
+            "lsrs  %[e], %[r], #15\n\t"
+            "muls  %[e], %[R], %[e]\n\t"
+            "lsrs  %[e], %[e], #19\n\t"
+            "mov   %[x], %[e]\n\t"
+            "muls  %[x], %[dn], %[x]\n\t"
+            "lsls  %[r], %[r], #12\n\t"
+            "subs  %[r], %[r], %[x]\n\t"
+            "cmp   %[r], %[dn]\n\t"
+            "blo   2f\n\t"
+            "adds  %[e], %[e], #1\n"
+            "2:\n\t"
+            "orrs  %[d], %[d], %[e]" MR_T1_DIVIDED
+            : [r] "+&l"(r), [d] "=&l"(d), [e] "=&l"(e), [x] "=&l"(x)
+            : [s] "l"(v->s), [R] "l"(v->R), [dn] "l"(v->dn)
+            : "cc");
+    return d;
+#else
     uint32_t r = m << v->s;
     uint32_t d = mr_div_digit(v, &r, 0, 12) << 12;
     return d | mr_div_digit(v, &r, 0, 12);
+#endif
 }
 #endif
 
@@ -964,6 +1163,9 @@ static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bve
     pg.acy = (int64_t)c->y_q4 - ay;
     pg.area = area;
     pg.half = area / 2;
+#if MR_SOFT_DIV
+    pg.av = mr_divisor_prep(area);
+#endif
     pg.ox = (uint64_t)(16 * (int64_t)t->L[0].q + 8 - ax);
     pg.oy = (uint64_t)(16 * (int64_t)row0 + 8 - ay);
     pg.sq = (uint32_t)t->L[0].sq;
@@ -1115,13 +1317,18 @@ static __attribute__((noinline)) void tri_step_one(tri_st *t)
     t->next_row++;
 }
 
-/* MR_ROW_LATE: the row loop steps its walks and sums after the span and
- * skips the write-back of a triangle that ends in the visit (64-bit
- * hosts: fewer values live across the pixel loop, -25 K instructions on
- * the sphere). Armv6-M's allocation of the same loops gets worse with
- * either (fill +8 %), so there the loop stays as it was. */
+/* MR_ROW_LATE: the row loop steps its edge walks and plane values after
+ * the span, not before it, where the stepped values and the row's would
+ * both be live across the pixel loop (64-bit hosts: -19 K instructions on
+ * the sphere; Armv6-M with the Thumb-1 pixel loop: -25 K, whose eight low
+ * registers hold neither set). MR_ROW_DEAD_SKIP: a triangle that ends in
+ * the visit skips the write-back of its state (64-bit hosts, -6 K; with
+ * the C pixel loop on Armv6-M it made fill 8 % slower). */
 #ifndef MR_ROW_LATE
-#define MR_ROW_LATE MR_LANES64
+#define MR_ROW_LATE (MR_LANES64 || MR_ASM_T1)
+#endif
+#ifndef MR_ROW_DEAD_SKIP
+#define MR_ROW_DEAD_SKIP MR_LANES64
 #endif
 
 /* The row loop's step to row y + 1 (tri_rows_t's locals): x = lo moves
@@ -1339,7 +1546,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
             tri_step_one(t);
         return;
     }
-    if (MR_ROW_LATE && row1 >= t->row1)
+    if (MR_ROW_DEAD_SKIP && row1 >= t->row1)
         return; /* done: the state is dead (the visit freed its entry) */
     t->next_row = (int16_t)(row1 + 1);
     t->zl = zl;
