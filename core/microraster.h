@@ -463,6 +463,7 @@ struct mr_ctx {
     void *tc_mem;                /**< the pass's triangle setup cache */
     uint32_t tc_n;               /**< its entries */
     uint8_t clear_rgb[3];        /**< frame_clear as 8-bit RGB */
+    uint8_t walk;                /**< the pass's bands use mr_raster_walk (mr_frame.c) */
 #if MR_CFG_RAYCAST
     mr_ray_state ray;            /**< mr_ray.c; reset at each pass start */
 #endif

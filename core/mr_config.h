@@ -140,9 +140,12 @@
  * bytes a pass leaves free, one triangle's setup state per entry
  * (mr_raster_tcache_entry_bytes()); a triangle that continues below a band
  * keeps its setup for the next band instead of being set up again. Speed
- * only: the pixels are the same with any number, 0 included. */
+ * only: the pixels are the same with any number, 0 included. 1024: a
+ * scene of many small triangles keeps most of a band's live ones (1-row
+ * bands, mesh10k 19.2 -> 10.9 M instructions against 64 entries; the
+ * reset per pass is one store per entry). */
 #ifndef MR_TCACHE_MAX
-#define MR_TCACHE_MAX 64u
+#define MR_TCACHE_MAX 1024u
 #endif
 
 /** Vertices kept for immediate mode assembly (begin/end). Fixed: fans and

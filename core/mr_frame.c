@@ -157,11 +157,12 @@ static uint8_t q16_to_u8(mr_q16_t v)
 /* Rows a binned primitive can touch (triangles: conservative, as
  * mr_raster_tri; lines, points and boxes: the rows their records draw,
  * mr_line_rows). */
-static void prim_rows(mr_ctx *ctx, const mr_bprim *p, int *r0, int *r1)
+static void prim_rows(mr_ctx *ctx, const mr_bprim *p, int *r0, int *r1, uint32_t *others)
 {
     unsigned kind = (unsigned)(p->v[0] >> MR_BK_SHIFT);
     if (kind != MR_BK_TRI) { /* the rows the record draws (mr_line.c) */
         mr_line_rows(ctx, p, r0, r1);
+        ++*others;
         return;
     }
     const mr_bvert *bv = (const mr_bvert *)ctx->tgt.bin; /* mr_bin.c layout */
@@ -212,6 +213,7 @@ static void index_groups(mr_ctx *ctx, uint8_t *rows)
     ctx->grp_count = (uint16_t)((n + g - 1u) / g);
     int y0 = ctx->pass_y0, sh = rows_shift(ctx);
     uint32_t flags = 0;
+    uint32_t states = 0, others = 0; /* records of state, of lines, points and boxes */
     for (uint16_t k = 0; k < ctx->grp_count; k++) {
         int lo = 32767, hi = -32768;
         uint16_t i0 = (uint16_t)(k * g), i1 = (uint16_t)(i0 + g > n ? n : i0 + g);
@@ -219,6 +221,7 @@ static void index_groups(mr_ctx *ctx, uint8_t *rows)
         for (uint16_t i = i0; i < i1; i++) {
             const mr_bprim *p = mr_bin_prim(ctx, i);
             if ((unsigned)(p->v[0] >> MR_BK_SHIFT) == MR_BK_STATE) {
+                states++;
                 flags = (uint32_t)p->v[1] | ((uint32_t)p->v[2] << 16);
                 if (rows) { /* never skipped */
                     rows[2u * i] = 0;
@@ -227,7 +230,7 @@ static void index_groups(mr_ctx *ctx, uint8_t *rows)
                 continue;
             }
             int r0, r1;
-            prim_rows(ctx, p, &r0, &r1);
+            prim_rows(ctx, p, &r0, &r1, &others);
             if (rows) {
                 rows[2u * i] = row_byte(r0, y0, sh);
                 rows[2u * i + 1u] = row_byte(r1, y0, sh);
@@ -238,15 +241,45 @@ static void index_groups(mr_ctx *ctx, uint8_t *rows)
         ctx->grp[k].row0 = (int16_t)lo;
         ctx->grp[k].row1 = (int16_t)hi;
     }
+    /* the walk (mr_raster_walk) saves about 45 instructions on a cached
+     * triangle's visit and costs about 22 more on another primitive's
+     * (x86-64, measured): it is used when the triangles are at least half
+     * as many as the others (their visits are about as many per record) */
+    ctx->walk = (uint8_t)(2u * (n - states - others) >= others);
 }
 
 /* The free bytes between the vertex slots and the primitive records of a
  * pass hold, when there is room, the rows of every primitive (so that a
- * band skips a primitive without reading its vertices) and then the
- * triangle setup cache, up to MR_TCACHE_MAX entries (mr_config.h). Both are only
- * speed: with a full bin they are absent and the pixels are the same. The
- * layout is the same every time it is asked for in a pass. */
+ * band skips a primitive without reading its vertices), then the
+ * primitive lists when the pass's bands use them (lists_pay) and the
+ * triangle setup cache keeps at least min(n, MR_TCACHE_KEEP) of the n
+ * entries it has without them, then the cache, up to MR_TCACHE_MAX
+ * entries (mr_config.h). All are only speed: with a full bin they are
+ * absent and the pixels are the same. The layout is the same every time
+ * it is asked for in a pass. */
 typedef char mr_grp_ids_fit[MR_BIN_GROUPS <= 255 ? 1 : -1]; /* grp_order, grp_live: uint8_t */
+#define MR_TCACHE_KEEP 64u
+/* The lists pay when the pass has many bands that each start at most
+ * one row byte (1-row bands, measured): a band that starts several
+ * scans all the primitives, more than the groups cost. */
+static int lists_pay(const mr_ctx *ctx)
+{
+    int band = (int)ctx->tgt.band_rows;
+    return band <= (1 << rows_shift(ctx)) && band * 4 <= ctx->pass_y1 - ctx->pass_y0;
+}
+
+/* Cache entries in the bytes [lo, hi): a power of two (entry id & (n -
+ * 1), no division), at most MR_TCACHE_MAX. */
+static uint32_t tcache_fit(uintptr_t lo, uintptr_t hi)
+{
+    uint32_t n = hi > lo ? (uint32_t)((hi - lo) / mr_raster_tcache_entry_bytes()) : 0u;
+    if (n > MR_TCACHE_MAX)
+        n = MR_TCACHE_MAX;
+    while (n & (n - 1u))
+        n &= n - 1u;
+    return n;
+}
+
 static void tcache_of(mr_ctx *ctx, mr_tcache *tc, uint8_t **rows)
 {
     uintptr_t lo = (uintptr_t)ctx->tgt.bin + (uint32_t)ctx->bin_vn * MR_BIN_VERT_BYTES;
@@ -260,24 +293,26 @@ static void tcache_of(mr_ctx *ctx, mr_tcache *tc, uint8_t **rows)
         *rows = (uint8_t *)lo;
         lo += rb;
     }
-    uint32_t eb = mr_raster_tcache_entry_bytes();
-    uint32_t n = hi > lo ? (uint32_t)((hi - lo) / eb) : 0u;
+    uint32_t n = tcache_fit(lo, hi);
+    /* then, with the rows, the primitive lists (sort_by_rows) */
+    uint32_t pb = ((uint32_t)ctx->bin_pn * 2u + 7u) & ~7u;
+    uint32_t lb = (2u * pb + 257u * 2u + 7u) & ~7u;
+    ctx->prim_order = NULL;
+    if (*rows && ctx->bin_pn > 0 && hi > lo && hi - lo >= lb && lists_pay(ctx)) {
+        uint32_t keep = n < MR_TCACHE_KEEP ? n : MR_TCACHE_KEEP;
+        uint32_t m = tcache_fit(lo + lb, hi);
+        if (m >= keep) {
+            ctx->prim_order = (uint16_t *)(void *)lo;
+            ctx->prim_live = (uint16_t *)(void *)(lo + pb);
+            ctx->row_start = (uint16_t *)(void *)(lo + 2u * pb);
+            lo += lb;
+            n = m;
+        }
+    }
+    /* then the cache in the rest */
     tc->mem = (void *)lo;
-    if (n > MR_TCACHE_MAX)
-        n = MR_TCACHE_MAX;
-    while (n & (n - 1u)) /* a power of two: entry id & (n - 1), no division */
-        n &= n - 1u;
     tc->n = n;
     tc->stored = 0;
-    /* then, with the rows, the primitive lists (sort_by_rows) */
-    lo += n * eb;
-    uint32_t pb = ((uint32_t)ctx->bin_pn * 2u + 7u) & ~7u;
-    ctx->prim_order = NULL;
-    if (*rows && ctx->bin_pn > 0 && hi > lo && hi - lo >= 2u * pb + 257u * 2u) {
-        ctx->prim_order = (uint16_t *)(void *)lo;
-        ctx->prim_live = (uint16_t *)(void *)(lo + pb);
-        ctx->row_start = (uint16_t *)(void *)(lo + 2u * pb);
-    }
 }
 
 /* The primitive lists of a pass (when tcache_of found room): prim_order
@@ -484,13 +519,7 @@ static int run_pass(mr_ctx *ctx, int y0, int y1)
     ctx->tc_mem = tc.mem;
     ctx->tc_n = tc.n;
     order_groups(ctx);
-    /* The lists pay when the pass has many bands that each start at most
-     * one row byte (1-row bands, measured): a band that starts several
-     * scans all the primitives, more than the groups cost. */
-    if (ctx->prim_order && ((int)ctx->tgt.band_rows > (1 << rows_shift(ctx)) ||
-                            (int)ctx->tgt.band_rows * 4 > y1 - y0))
-        ctx->prim_order = NULL;
-    if (ctx->prim_order)
+    if (ctx->prim_order) /* tcache_of: when they pay (lists_pay) */
         sort_by_rows(ctx, rows);
     uint32_t used = (uint32_t)ctx->bin_vn * MR_BIN_VERT_BYTES +
                     (uint32_t)ctx->bin_pn * MR_BIN_PRIM_BYTES;
@@ -576,6 +605,44 @@ static void live_merge(uint16_t *L, unsigned ln, const uint16_t *b, unsigned bn)
     }
 }
 
+/* The band's live list L[0 .. ln) drawn by mr_raster_walk. Inline on
+ * 64-bit hosts (measured); elsewhere out of line, so that its mr_walk is
+ * not in the band loop's frame, which is under the deepest stack (the
+ * group path through tri_rows; the microbit's 2.5 KiB), and with the
+ * arguments in registers. */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define MR_WALK_INLINE 1
+static inline __attribute__((always_inline)) void walk_band(mr_ctx *ctx, mr_rband *rb,
+                                                            mr_tcache *tc, unsigned ln,
+                                                            unsigned blo, uint16_t *L,
+                                                            const uint8_t *rows,
+                                                            const mr_bvert *bv,
+                                                            const uint8_t *bend)
+#else
+#define MR_WALK_INLINE 0
+static __attribute__((noinline)) void walk_band(mr_ctx *ctx, mr_rband *rb, mr_tcache *tc,
+                                                unsigned ln, unsigned blo)
+#endif
+{
+#if !MR_WALK_INLINE
+    uint16_t *const L = ctx->prim_live;
+    const uint8_t *const rows = ctx->prim_rows;
+    const mr_bvert *const bv = (const mr_bvert *)ctx->tgt.bin;
+    const uint8_t *const bend = (const uint8_t *)ctx->tgt.bin + ctx->bin_bytes;
+#endif
+    mr_walk w;
+    w.ctx = ctx;
+    w.L = L;
+    w.ln = ln;
+    w.kept = 0;
+    w.rows = rows;
+    w.blo = blo;
+    w.bv = bv;
+    w.bend = bend;
+    mr_raster_walk(rb, tc, &w);
+    ctx->live_n = (uint16_t)w.kept;
+}
+
 static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
 {
     mr_rband rb = *rb0;
@@ -598,6 +665,8 @@ static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
     int restart = rb.row_lo < ctx->grp_row;
     ctx->grp_row = rb.row_hi;
     if (ctx->prim_order) { /* the primitive lists (sort_by_rows) */
+        if (restart && tc.n > 0) /* the walk's hits continue at row_lo (mr_raster_walk) */
+            mr_raster_tcache_reset(&tc);
         uint16_t *L = ctx->prim_live;
         const uint16_t *st = ctx->row_start;
         unsigned ln = restart ? 0u : ctx->live_n;
@@ -615,6 +684,14 @@ static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
                     L[ln++] = i; /* the finished ones go below */
         }
         ctx->live_v = (uint16_t)(bhi + 1u);
+        if (tc.n > 0 && ctx->walk) { /* the walk in mr_raster.c (its cache hits inline) */
+#if MR_WALK_INLINE
+            walk_band(ctx, &rb, &tc, ln, blo, L, rows, bv, bend);
+#else
+            walk_band(ctx, &rb, &tc, ln, blo);
+#endif
+            return;
+        }
         unsigned kept = 0;
         for (unsigned q = 0; q < ln; q++) {
             uint16_t i = L[q];

@@ -675,6 +675,23 @@ void mr_raster_tcache_reset(mr_tcache *tc);
 /* Triangle record p (MR_BK_TRI) of vertex slots bv, primitive id. */
 void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
                           const mr_bvert *bv, const mr_bprim *p);
+/* The live-list walk of a band (mr_frame.c's primitive lists; tc->n >
+ * 0): draws the entries L[0 .. ln) in bin order and keeps the live ones,
+ * compacted, in L[0 .. kept). A finished entry (row bytes rows[2 id + 1]
+ * < blo) is dropped, a state record sets rb->flags, a triangle is drawn
+ * as by mr_raster_tri_cached and leaves the list in the band where it
+ * ends, lines, points and Phong triangles as mr_frame.c's draw_prim
+ * draws them. */
+typedef struct mr_walk {
+    mr_ctx *ctx;
+    uint16_t *L;         /* the live list (primitive ids) */
+    unsigned ln, kept;
+    const uint8_t *rows; /* per-primitive row bytes (mr_frame.c) */
+    unsigned blo;        /* the band's first row byte */
+    const mr_bvert *bv;  /* the pass's vertex slots */
+    const uint8_t *bend; /* end of the bin: record i at bend - (i + 1) records */
+} mr_walk;
+void mr_raster_walk(mr_rband *rb, mr_tcache *tc, mr_walk *w);
 
 void mr_line_point(const mr_rband *rb, const mr_bvert *v);
 /* Lines (mr_line.c). Pixel rule: CONVENTIONS, Lines; details at the top

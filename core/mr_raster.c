@@ -266,6 +266,44 @@ static inline __attribute__((always_inline)) void fill_words(mr_word *d, uint32_
         d[k] = w;
 }
 
+#if MR_LANES64
+/* Stores w into d[0 .. words) and v into e[0 .. words) in one loop (a
+ * band's colour and depth words of the RGB565 clear). */
+static inline __attribute__((always_inline)) void fill_words2(mr_word *d, mr_word *e,
+                                                              uint32_t words, mr_word w,
+                                                              mr_word v)
+{
+    /* pairs of words (unaligned 16-byte stores of the host): 16 pairs
+     * per step, then 8, then single pairs, then a last word */
+    typedef mr_word __attribute__((vector_size(2 * sizeof(mr_word)), may_alias,
+                                   aligned(sizeof(mr_word)))) mr_word2;
+    const mr_word2 w2 = {w, w}, v2 = {v, v};
+    mr_word2 *d2 = (mr_word2 *)(void *)d, *e2 = (mr_word2 *)(void *)e;
+    mr_word2 *const end = d2 + (words / 32u) * 16u;
+#define MR_FW2(j) (d2[j] = w2, e2[j] = v2)
+    for (; d2 != end; d2 += 16, e2 += 16) {
+        MR_FW2(0), MR_FW2(1), MR_FW2(2), MR_FW2(3), MR_FW2(4), MR_FW2(5), MR_FW2(6);
+        MR_FW2(7), MR_FW2(8), MR_FW2(9), MR_FW2(10), MR_FW2(11), MR_FW2(12);
+        MR_FW2(13), MR_FW2(14), MR_FW2(15);
+    }
+    if (words & 16u) {
+        MR_FW2(0), MR_FW2(1), MR_FW2(2), MR_FW2(3), MR_FW2(4), MR_FW2(5), MR_FW2(6);
+        MR_FW2(7);
+        d2 += 8;
+        e2 += 8;
+    }
+#undef MR_FW2
+    for (uint32_t j = 0; j < ((words & 15u) >> 1); j++) {
+        d2[j] = w2;
+        e2[j] = v2;
+    }
+    if (words & 1u) {
+        d[words - 1u] = w;
+        e[words - 1u] = v;
+    }
+}
+#endif
+
 /* Fills `bytes` bytes at p with the pattern pat[i % period] (period 1..3,
  * phase 0 at p): bytes to the first word boundary, then whole words
  * (three rotating words cover periods 1, 2 and 3), then the tail. */
@@ -359,8 +397,15 @@ void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
             bytes % MR_WORD_BYTES == 0 && ((uintptr_t)row0 % MR_WORD_BYTES) == 0 &&
             (rb->depth == NULL || ((uintptr_t)z0 % MR_WORD_BYTES) == 0)) {
             uint32_t v = ((rgb[0] & 0xF8u) << 8) | ((rgb[1] & 0xFCu) << 3) | (rgb[2] >> 3);
-            fill_words((mr_word *)(void *)row0, bytes / MR_WORD_BYTES,
-                       (mr_word)v * (~(mr_word)0 / 0xFFFFu));
+            mr_word cw = (mr_word)v * (~(mr_word)0 / 0xFFFFu);
+#if MR_LANES64
+            if (rb->depth != NULL) { /* both in one loop (fewer loop steps, measured) */
+                fill_words2((mr_word *)(void *)row0, (mr_word *)(void *)z0,
+                            bytes / MR_WORD_BYTES, cw, ~(mr_word)0);
+                return;
+            }
+#endif
+            fill_words((mr_word *)(void *)row0, bytes / MR_WORD_BYTES, cw);
             if (rb->depth != NULL)
                 fill_words((mr_word *)(void *)z0, bytes / MR_WORD_BYTES, ~(mr_word)0);
             return;
@@ -999,6 +1044,16 @@ static inline int32_t seg_div(int32_t v, int32_t n)
     return v / n;
 }
 
+/* MR_ROWS_ONE: a visit that draws a single RGB565 row (1-row bands, the
+ * last row of a band) has instances of its own without the row loop, in
+ * a function of their own (tri_rows_one): such a visit pays neither the
+ * row loop's set-up nor the full instances' register saves. */
+#if MR_ROWS_FULL && (MR_CFG_FORMATS & MR_FMTBIT_RGB565)
+#define MR_ROWS_ONE 1
+#else
+#define MR_ROWS_ONE 0
+#endif
+
 /* The state of a triangle between rows: its edge walks, the plane values
  * at x = 0 of the next row to draw and the gradients. Made once per band
  * visit, or kept from the band above in the setup cache (see
@@ -1025,6 +1080,13 @@ typedef struct tri_st {
     uint32_t stz, stc[3], stq;
     uint32_t gxz, gxc[3], gxq;
     int32_t pr, pg, pb;           /* provoking colour, Q.16 */
+#if MR_ROWS_ONE && MR_LANES64
+    /* the steps of the one-row pixel loop (row1_px) of an affine smooth
+     * triangle, lanes(gxc[0], gxc[1]) and dbs_of(gxc[2]) as low and high
+     * words (4-byte fields: the entry size stays one multiply): made for
+     * mr_raster_walk's hits (walk_miss) */
+    uint32_t lrg[2], lbs[2];
+#endif
 } tri_st;
 
 /* The triangle's q = 1/w values (the perspective path's, normalized to the
@@ -1372,22 +1434,12 @@ static __attribute__((noinline)) void tri_step_one(tri_st *t)
 static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr_rband *rb,
                                                              const int fmt, const int ztest,
                                                              const int smooth,
-                                                             const int persp, const int one,
-                                                             span_fn fn)
+                                                             const int persp, span_fn fn)
 {
     int row0 = t->next_row, row1 = t->row1;
     if (row1 > rb->row_hi - 1)
         row1 = rb->row_hi - 1;
-    if (one) {
-        row1 = row0; /* the caller checked: a single row is drawn */
-        /* a one-row visit keeps its state in t: switches first (there),
-         * then only the row's values are loaded, and t steps after the
-         * span (tri_step_one); the row loop's switches and steps below
-         * are off */
-        if (row0 == t->lsw || row0 == t->hsw)
-            tri_switch(t, row0);
-    }
-    int lsw = one ? -1 : t->lsw, hsw = one ? -1 : t->hsw;
+    int lsw = t->lsw, hsw = t->hsw;
     const int lsw0 = lsw, hsw0 = hsw;
     int nsw = next_switch(lsw, hsw); /* one compare per row for both */
     span s;
@@ -1413,7 +1465,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         zrow = rb->depth + band_row * zpitch;
 
     for (int y = row0; y <= row1; y++) {
-        if (!one && y == nsw) { /* a side switches to its second edge here (side_init) */
+        if (y == nsw) { /* a side switches to its second edge here (side_init) */
             if (y == lsw) {
                 /* the plane values move along the row to the new edge's
                  * bound, their steps to its sq (st = gy + gx sq) */
@@ -1458,7 +1510,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         const uint32_t z = zl, q0 = ql, c0s = cl0, c1s = cl1, c2s = cl2;
         /* to row y + 1 (MR_ROW_LATE: after the span, so that the row's
          * values and the next row's are not both live across it) */
-        if (!one && !MR_ROW_LATE)
+        if (!MR_ROW_LATE)
             MR_ROW_STEP();
         /* no lo < 0 clamp: a pixel x of a non-empty span has its centre
          * in the closed triangle, 16 x + 8 >= min x_q4 >= 0, so x >= 0;
@@ -1535,16 +1587,11 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                 }
             }
         }
-        if (!one && MR_ROW_LATE)
+        if (MR_ROW_LATE)
             MR_ROW_STEP();
         crow += pitch;
         if (fmt < 0 ? zrow != 0 : ztest)
             zrow += zpitch;
-    }
-    if (one) {
-        if (row0 < t->row1) /* else done: the state is dead */
-            tri_step_one(t);
-        return;
     }
     if (MR_ROW_DEAD_SKIP && row1 >= t->row1)
         return; /* done: the state is dead (the visit freed its entry) */
@@ -1581,16 +1628,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
 
 /* Row loop instances: MR_ROWS_FULL (mr_config.h). */
 #if !MR_ROWS_FULL
-#define MR_ROWS_565(t, rb, zt, sm, pe) tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 0, 0)
-#endif
-/* MR_ROWS_ONE: a visit that draws a single RGB565 row (1-row bands, the
- * last row of a band) has instances of its own without the row loop, in
- * a function of their own (tri_rows_one): such a visit pays neither the
- * row loop's set-up nor the full instances' register saves. */
-#if MR_ROWS_FULL && (MR_CFG_FORMATS & MR_FMTBIT_RGB565)
-#define MR_ROWS_ONE 1
-#else
-#define MR_ROWS_ONE 0
+#define MR_ROWS_565(t, rb, zt, sm, pe) tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 0)
 #endif
 #if MR_ROWS_ONE
 static inline int tri_one_row(const tri_st *t, const mr_rband *rb)
@@ -1600,13 +1638,288 @@ static inline int tri_one_row(const tri_st *t, const mr_rband *rb)
            (t->next_row >= rb->row_hi - 1 || t->next_row >= t->row1);
 }
 
+/* The frame row a one-row visit draws into: its colour row, its depth
+ * row and the last pixel (width - 1). Made once per band by the walk of
+ * 1-row bands (walk_one), per visit elsewhere (row1_t). Without a depth
+ * buffer zrow is the colour row: no instance reads it then (a depth test
+ * needs the buffer, tri_setup), but it is a valid pointer all the same. */
+typedef struct row1b {
+    uint8_t *crow;
+    mr_z16_t *zrow;
+    int32_t W1;
+} row1b;
+
+static inline row1b row1_of(const mr_rband *rb, int y)
+{
+    row1b b;
+    uint32_t band_row = (uint32_t)(y - rb->y0);
+    b.crow = rb->color + band_row * rb->pitch;
+    b.zrow = rb->depth != 0 ? rb->depth + band_row * (uint32_t)rb->width
+                            : (mr_z16_t *)(void *)b.crow;
+    b.W1 = (int32_t)rb->width - 1;
+    return b;
+}
+
+#if MR_LANES64
+/* Two 32-bit plane values in one 64-bit register: hi above lo; the step
+ * of such a pair is (dhi << 32) + dlo, dlo sign-extended (row1_px). */
+static inline uint64_t lanes(uint32_t hi, uint32_t lo)
+{
+    return ((uint64_t)hi << 32) + (uint64_t)(int64_t)(int32_t)lo;
+}
+
+static inline uint64_t lanes_of(const uint32_t w[2])
+{
+    return ((uint64_t)w[1] << 32) | w[0];
+}
+
+/* The one-row smooth RGB565 pixel loop, pixels x0..x1 (x0 <= x1) of the
+ * colour row crow and depth row zrow, with span_px's lanes and packing:
+ * z alone (stepped by dz), r above g (rg, stepped by drg = lanes(dr,
+ * dg)), b alone as b 2^21 (bs, stepped by dbs = the sign-extended db
+ * times 2^21). span_px's MR_LANES64 comment has the proof: every lane
+ * holds the exact plane value at each pixel drawn, and the pixel is bits
+ * 40..55 of ((rg & mask) (2^27 + 2^13 + 1)) | bs. */
+static inline __attribute__((always_inline)) void row1_px(uint8_t *crow, mr_z16_t *zrow,
+                                                         int32_t x0, int32_t x1, uint32_t z,
+                                                         uint32_t dz, uint64_t rg,
+                                                         uint64_t drg, uint64_t bs,
+                                                         uint64_t dbs, const int ztest)
+{
+    /* one negative index for both rows: i runs from x0 - x1 - 1 to -1 */
+    uint16_t *ce = (uint16_t *)(void *)crow + x1 + 1;
+    mr_z16_t *ze = ztest ? zrow + x1 + 1 : zrow;
+    intptr_t i = (intptr_t)x0 - x1 - 1;
+    uint64_t mrg = ((uint64_t)0x1Fu << 51) | ((uint64_t)0x3Fu << 18);
+    /* opaque to the optimizer: it keeps the index i (one add and the
+     * branch per pixel) instead of a pointer and an end compare, and the
+     * mask in a register */
+    __asm__("" : "+r"(ce), "+r"(ze), "+r"(mrg));
+    do {
+        const uint16_t px = (uint16_t)((((rg & mrg) * 0x8002001u) | bs) >> 40);
+        if (ztest) {
+            const mr_z16_t zz = (mr_z16_t)(z >> 14); /* z < 2^30 */
+            if (zz < ze[i]) {
+                ze[i] = zz;
+                ce[i] = px;
+            }
+        } else {
+            ce[i] = px;
+        }
+        z += dz;
+        rg += drg;
+        bs += dbs;
+    } while (++i != 0);
+}
+
+/* b 2^21 and its step (row1_px) */
+static inline uint64_t bs_of(uint32_t b)
+{
+    return (uint64_t)b << 21;
+}
+
+static inline uint64_t dbs_of(uint32_t db)
+{
+    return (uint64_t)(int64_t)(int32_t)db << 21;
+}
+#endif
+
+/* t stepped from row y to y + 1: tri_step_one for a row whose values
+ * the caller has loaded (lo, hi: the edge bounds before the clamp; z,
+ * c0..c2, q0: the plane values at (lo, y)). The planes a mode does not
+ * use are constant 0 (tri_setup: flat colours and the q of affine ones
+ * have value and gradients 0), so they are not stepped. */
+static inline __attribute__((always_inline)) void row1_step(tri_st *t, int y, int32_t lo,
+                                                           int32_t hi, uint32_t z, uint32_t c0,
+                                                           uint32_t c1, uint32_t c2,
+                                                           uint32_t q0, const int smooth,
+                                                           const int persp)
+{
+    int32_t q = lo + t->L[0].sq, r = t->L[0].r - t->L[0].sr;
+    z += t->stz;
+    if (smooth) {
+        c0 += t->stc[0];
+        c1 += t->stc[1];
+        c2 += t->stc[2];
+    }
+    if (persp)
+        q0 += t->stq;
+    if (r < 0) { /* ceil form: N = q D - r, 0 <= r < D */
+        r += t->L[0].D;
+        q++;
+        z += t->gxz;
+        if (smooth) {
+            c0 += t->gxc[0];
+            c1 += t->gxc[1];
+            c2 += t->gxc[2];
+        }
+        if (persp)
+            q0 += t->gxq;
+    }
+    t->L[0].q = q;
+    t->L[0].r = r;
+    t->zl = z;
+    if (smooth) {
+        t->cl[0] = c0;
+        t->cl[1] = c1;
+        t->cl[2] = c2;
+    }
+    if (persp)
+        t->ql = q0;
+    int32_t hq = hi + t->H[0].sq, hr = t->H[0].r + t->H[0].sr;
+    if (hr >= t->H[0].D) {
+        hr -= t->H[0].D;
+        hq++;
+    }
+    t->H[0].q = hq;
+    t->H[0].r = hr;
+    t->next_row = (int16_t)(y + 1);
+}
+
+/* Draws the row y = t->next_row of t (RGB565) into rb and steps t to the
+ * next row (none after the last row: the state is dead). The row is bw's
+ * (the walk of a 1-row band, walk_one; t's lane steps made by
+ * walk_miss), or with bw = 0 rb's row y. The same integers as tri_rows_t's loop for that
+ * row: the row's switches applied to t first (tri_switch), the span from
+ * the row's values. An affine row steps before its span, from the values
+ * loaded for it (nothing of t is held across the pixel loop). */
+static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rband *rb,
+                                                        const row1b *bw, const int ztest,
+                                                        const int smooth, const int persp)
+{
+    const int y = t->next_row;
+    if (y == t->lsw || y == t->hsw)
+        tri_switch(t, y);
+    const int32_t lo = t->L[0].q;
+    int32_t hi = t->H[0].q;
+    const uint32_t z = t->zl;
+    uint32_t c0s = 0, c1s = 0, c2s = 0, q0 = 0;
+    if (smooth) {
+        c0s = t->cl[0];
+        c1s = t->cl[1];
+        c2s = t->cl[2];
+    }
+    if (persp)
+        q0 = t->ql;
+    /* late: a perspective row steps after its span, out of line
+     * (tri_step_one): its divisions leave no registers for the step's
+     * values (measured) */
+    const int late = persp;
+    if (!late && y < t->row1) /* else done: the state is dead */
+        row1_step(t, y, lo, hi, z, c0s, c1s, c2s, q0, smooth, persp);
+    /* the row: the walk's (bw), or made here from rb (after the switch
+     * and the step: nothing of it is held across their code) */
+    row1b bl;
+    const row1b *b = bw;
+    if (bw == 0) { /* a constant in every instance */
+        const uint32_t band_row = (uint32_t)(y - rb->y0);
+        bl.crow = rb->color + band_row * rb->pitch;
+        /* ztest: a depth buffer (tri_setup) */
+        bl.zrow = ztest ? rb->depth + band_row * (uint32_t)rb->width : 0;
+        bl.W1 = (int32_t)rb->width - 1;
+        b = &bl;
+    }
+    /* no lo < 0 clamp (tri_rows_t): a non-empty span has x >= 0 */
+    if (hi > b->W1)
+        hi = b->W1;
+    if (lo > hi) {
+        if (late && y < t->row1)
+            tri_step_one(t);
+        return;
+    }
+    uint8_t *const crow = b->crow;
+    mr_z16_t *const zrow = ztest ? b->zrow : 0;
+    const uint32_t gxz = t->gxz;
+    if (!persp) {
+        if (smooth) {
+#if MR_LANES64
+            row1_px(crow, zrow, lo, hi, z, gxz, ((uint64_t)c0s << 32) | c1s,
+                    bw != 0 ? lanes_of(t->lrg) : lanes(t->gxc[0], t->gxc[1]), bs_of(c2s),
+                    bw != 0 ? lanes_of(t->lbs) : dbs_of(t->gxc[2]), ztest);
+#else
+            span_px(MR_FMT_RGB565, ztest, 1, crow, zrow, lo, hi, z, gxz, c0s, c1s, c2s,
+                    t->gxc[0], t->gxc[1], t->gxc[2], 0, y);
+#endif
+        } else {
+            span_px(MR_FMT_RGB565, ztest, 0, crow, zrow, lo, hi, z, gxz, (uint32_t)t->pr,
+                    (uint32_t)t->pg, (uint32_t)t->pb, 0, 0, 0, 0, y);
+        }
+        if (late && y < t->row1)
+            tri_step_one(t);
+        return;
+    }
+    /* tri_rows_t's perspective span, for this row */
+    const uint32_t gxq = t->gxq;
+    const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
+    int32_t q = (int32_t)q0;
+    if (q < 1) q = 1;
+    int32_t c0, c1, c2;
+    PERSP_RGB(c0, c1, c2, q, c0s, c1s, c2s);
+    int32_t dr = 0, dg = 0, db = 0;
+    if (hi - lo < MR_PERSP_SEGMENT_PX) {
+        int32_t n = hi - lo;
+        if (n > 0) {
+            uint32_t un = (uint32_t)n;
+            q = (int32_t)(q0 + gxq * un);
+            if (q < 1) q = 1;
+            int32_t e0, e1, e2;
+            PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * un, c1s + gxc1 * un, c2s + gxc2 * un);
+            dr = seg_div(e0 - c0, n);
+            dg = seg_div(e1 - c1, n);
+            db = seg_div(e2 - c2, n);
+        }
+#if MR_LANES64
+        row1_px(crow, zrow, lo, hi, z, gxz, ((uint64_t)(uint32_t)c0 << 32) | (uint32_t)c1,
+                lanes((uint32_t)dr, (uint32_t)dg), bs_of((uint32_t)c2), dbs_of((uint32_t)db),
+                ztest);
+#else
+        span_px(MR_FMT_RGB565, ztest, 1, crow, zrow, lo, hi, z, gxz, (uint32_t)c0,
+                (uint32_t)c1, (uint32_t)c2, (uint32_t)dr, (uint32_t)dg, (uint32_t)db, 0, y);
+#endif
+        if (y < t->row1)
+            tri_step_one(t);
+        return;
+    }
+    uint32_t zs = z;
+    for (int32_t x = lo;;) {
+        int32_t xe = x + MR_PERSP_SEGMENT_PX;
+        int last = xe > hi;
+        if (last)
+            xe = hi;
+        int32_t n = xe - x;
+        uint32_t ue = (uint32_t)(xe - lo);
+        q = (int32_t)(q0 + gxq * ue);
+        if (q < 1) q = 1;
+        int32_t e0, e1, e2;
+        PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * ue, c1s + gxc1 * ue, c2s + gxc2 * ue);
+        if (n > 0) {
+            dr = seg_div(e0 - c0, n);
+            dg = seg_div(e1 - c1, n);
+            db = seg_div(e2 - c2, n);
+        }
+        span_px(MR_FMT_RGB565, ztest, 1, crow, zrow, x, last ? xe : xe - 1, zs, gxz,
+                (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr, (uint32_t)dg,
+                (uint32_t)db, 0, y);
+        if (last)
+            break;
+        zs += gxz * (uint32_t)n;
+        c0 = e0;
+        c1 = e1;
+        c2 = e2;
+        x = xe;
+    }
+    if (y < t->row1)
+        tri_step_one(t);
+}
+
 /* one function per mode (4 persp + 2 ztest + smooth; persp implies
  * smooth: modes 4 and 6 do not occur, they take mode 0's), each saving
- * only the registers its instance uses */
+ * only the registers its instance uses (walk_one inlines its own) */
+typedef void (*row1_fn)(tri_st *t, const mr_rband *rb);
 #define MR_ROW1(m, zt, sm, pe)                                                \
     static void tri_row1_##m(tri_st *t, const mr_rband *rb)                   \
     {                                                                         \
-        tri_rows_t(t, rb, MR_FMT_RGB565, zt, sm, pe, 1, 0);                   \
+        row1_t(t, rb, 0, zt, sm, pe);                                         \
     }
 MR_ROW1(0, 0, 0, 0)
 MR_ROW1(1, 0, 1, 0)
@@ -1615,9 +1928,8 @@ MR_ROW1(3, 1, 1, 0)
 MR_ROW1(5, 0, 1, 1)
 MR_ROW1(7, 1, 1, 1)
 #undef MR_ROW1
-static void (*const mr_row1[8])(tri_st *t, const mr_rband *rb) = {
-    tri_row1_0, tri_row1_1, tri_row1_2, tri_row1_3,
-    tri_row1_0, tri_row1_5, tri_row1_0, tri_row1_7};
+static const row1_fn mr_row1[8] = {tri_row1_0, tri_row1_1, tri_row1_2, tri_row1_3,
+                                   tri_row1_0, tri_row1_5, tri_row1_0, tri_row1_7};
 
 static inline __attribute__((always_inline)) void tri_rows_one(tri_st *t, const mr_rband *rb)
 {
@@ -1633,12 +1945,12 @@ static void tri_rows(tri_st *t, const mr_rband *rb)
 #if MR_ROWS_FULL
     if (rb->format == MR_FMT_RGB565) {
         switch (t->mode) {
-        case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 0, 0); break;
-        case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 0, 0); break;
-        case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 0, 0); break;
-        case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 0, 0); break;
-        case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 0, 0); break;
-        default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 0, 0); break;
+        case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 0); break;
+        case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 0); break;
+        case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 0); break;
+        case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 0); break;
+        case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 0); break;
+        default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 0); break;
         }
         return;
     }
@@ -1656,9 +1968,9 @@ static void tri_rows(tri_st *t, const mr_rband *rb)
 #endif
     span_fn fn = mr_spans[rb->format][t->fidx];
     if (t->persp)
-        tri_rows_t(t, rb, -1, 0, 1, 1, 0, fn);
+        tri_rows_t(t, rb, -1, 0, 1, 1, fn);
     else
-        tri_rows_t(t, rb, -1, 0, t->smooth, 0, 0, fn);
+        tri_rows_t(t, rb, -1, 0, t->smooth, 0, fn);
 }
 
 /* Rows of a visit. */
@@ -1681,9 +1993,16 @@ uint32_t mr_raster_tcache_entry_bytes(void)
 
 void mr_raster_tcache_reset(mr_tcache *tc)
 {
-    tri_st *e = (tri_st *)tc->mem;
-    for (uint32_t k = 0; k < tc->n; k++)
-        e[k].tag = 0;
+    tri_st *e = (tri_st *)tc->mem, *const end = e + tc->n;
+    if (tc->n >= 4u) /* n: 0 or a power of two */
+        for (; e != end; e += 4) {
+            e[0].tag = 0;
+            e[1].tag = 0;
+            e[2].tag = 0;
+            e[3].tag = 0;
+        }
+    for (; e != end; e++)
+        e->tag = 0;
     tc->stored = 0;
 }
 
@@ -1742,4 +2061,134 @@ void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
         return;
     }
     tri_visit_cached(t, rb);
+}
+
+/* An entry of mr_raster_walk that is not a cache hit: 0 finished (its
+ * row bytes miss the band and every later one: dropped), else 1 (kept):
+ * a state record sets the flags, a triangle is set up and visited (as
+ * mr_raster_tri_cached's miss), a line, a point or a Phong triangle
+ * drawn (as mr_frame.c's draw_prim). Out of line: a few per band. */
+static __attribute__((noinline)) int walk_miss(mr_rband *rb, tri_st *t, const mr_walk *w,
+                                               uint32_t id)
+{
+    if (w->rows[2u * id + 1u] < w->blo)
+        return 0; /* finished: no later band of the pass touches it */
+    /* the bin's layout (mr_bin.c): record id at bend - (id + 1) records */
+    const mr_bprim *p =
+        (const mr_bprim *)(const void *)(w->bend - (id + 1u) * MR_BIN_PRIM_BYTES);
+    const unsigned kind = (unsigned)(p->v[0] >> MR_BK_SHIFT);
+    const mr_bvert *bv = w->bv;
+    if (kind == MR_BK_TRI) {
+#if MR_CFG_PHONG
+        if (rb->flags & MR_RF_PHONG) { /* mr_phong.c: per-fragment lighting */
+            mr_phong_tri(w->ctx, rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2]);
+            return 1;
+        }
+#endif
+        tri_setup_visit(rb, t, id + 1u, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1],
+                        bv + p->v[2]);
+#if MR_ROWS_ONE && MR_LANES64
+        /* the lane steps of the walk's hits (row1_t): every cached entry
+         * of a pass with the walk was set up here (the walk draws all of
+         * its triangles) */
+        if (t->tag != 0) {
+            uint64_t rg = lanes(t->gxc[0], t->gxc[1]), bs = dbs_of(t->gxc[2]);
+            t->lrg[0] = (uint32_t)rg;
+            t->lrg[1] = (uint32_t)(rg >> 32);
+            t->lbs[0] = (uint32_t)bs;
+            t->lbs[1] = (uint32_t)(bs >> 32);
+        }
+#endif
+    } else if (kind == MR_BK_STATE) {
+        rb->flags = (uint32_t)p->v[1] | ((uint32_t)p->v[2] << 16);
+    } else if (kind == MR_BK_LINE) {
+        mr_line_draw(rb, w->ctx, p);
+    } else {
+        mr_line_point(rb, bv + (p->v[0] & MR_BV_MASK));
+    }
+    return 1;
+}
+
+/* A hit needs only the tag: in mr_raster_walk a tagged entry was set up
+ * in this pass (mr_raster_tcache_reset per pass) with the flags of its
+ * place in the bin, the ones the walk has in rb->flags there (the list
+ * holds every state record of the pass, in bin order), and it was
+ * visited in every band since (the list holds it while its rows meet the
+ * band, the bands go down: mr_frame.c resets the cache when they do
+ * not), so it continues at row_lo: the checks of mr_raster_tri_cached
+ * hold. It has rows left (a done entry is freed); when it ends in this
+ * band it leaves the list now (no later band of the pass touches it). */
+#if MR_ROWS_ONE
+/* mr_raster_walk in a 1-row RGB565 band: every hit draws one row
+ * (tri_one_row), its instance inlined, with the row made once. */
+static __attribute__((noinline)) void walk_one(mr_rband *rb, mr_tcache *tc, mr_walk *w)
+{
+    const uint16_t *pq = w->L, *const pe = w->L + w->ln;
+    uint16_t *pk = w->L;
+    tri_st *const mem = (tri_st *)tc->mem;
+    const uint32_t mask = tc->n - 1u; /* n: a power of two */
+    const int y = rb->row_lo;
+#if MR_LANES64
+    const row1b b = row1_of(rb, y);
+#endif
+    for (; pq != pe; pq++) {
+        const uint32_t id = *pq;
+        tri_st *const t = mem + (id & mask);
+        if (t->tag != id + 1u) {
+            if (walk_miss(rb, t, w, id))
+                *pk++ = (uint16_t)id;
+            continue;
+        }
+        MR_ASSERT(t->next_row == y && t->rflags == rb->flags);
+        if (t->row1 == y)
+            t->tag = 0;
+        else
+            *pk++ = (uint16_t)id;
+#if MR_LANES64
+        switch (t->mode) {
+        case 7: row1_t(t, rb, &b, 1, 1, 1); break;
+        case 5: row1_t(t, rb, &b, 0, 1, 1); break;
+        case 3: row1_t(t, rb, &b, 1, 1, 0); break;
+        case 2: row1_t(t, rb, &b, 1, 0, 0); break;
+        case 1: row1_t(t, rb, &b, 0, 1, 0); break;
+        default: row1_t(t, rb, &b, 0, 0, 0); break;
+        }
+#else
+        /* 32-bit registers: the instances' own functions (measured) */
+        mr_row1[t->mode & 7u](t, rb);
+#endif
+    }
+    w->kept = (unsigned)(pk - w->L);
+}
+#endif
+
+void mr_raster_walk(mr_rband *rb, mr_tcache *tc, mr_walk *w)
+{
+#if MR_ROWS_ONE
+    if (rb->format == MR_FMT_RGB565 && rb->row_hi == rb->row_lo + 1) {
+        walk_one(rb, tc, w);
+        return;
+    }
+#endif
+    uint16_t *const L = w->L;
+    const unsigned ln = w->ln;
+    unsigned k = 0;
+    tri_st *const mem = (tri_st *)tc->mem;
+    const uint32_t mask = tc->n - 1u; /* n: a power of two */
+    for (unsigned q = 0; q < ln; q++) {
+        const uint32_t id = L[q];
+        tri_st *const t = mem + (id & mask);
+        if (t->tag != id + 1u) {
+            if (walk_miss(rb, t, w, id))
+                L[k++] = (uint16_t)id;
+            continue;
+        }
+        MR_ASSERT(t->next_row == rb->row_lo && t->rflags == rb->flags);
+        if (t->row1 < rb->row_hi)
+            t->tag = 0;
+        else
+            L[k++] = (uint16_t)id;
+        tri_visit_rows(t, rb);
+    }
+    w->kept = k;
 }
