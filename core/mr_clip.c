@@ -72,7 +72,11 @@ static mr_q30_t frac_q30(int64_t num, int64_t den, int up)
         n += d >> 1;
     else if (up == 2)
         n += d - 1u;
+#if MR_HW_DIV32
+    uint64_t r, q = mr_udiv64(n, d, &r); /* no libgcc division */
+#else
     uint64_t q = n / d;
+#endif
     return (mr_q30_t)(q > (uint64_t)MR_Q30_ONE ? (uint64_t)MR_Q30_ONE : q);
 }
 
@@ -215,8 +219,13 @@ int mr_clip_line(const mr_q16_t a[4], const mr_q16_t b[4], uint8_t planes,
 /* floor(n / d) and ceil(n / d), d > 0 */
 static int64_t fdiv(int64_t n, int64_t d)
 {
+#if MR_HW_DIV32
+    int64_t r, q = mr_sdiv64(n, d, &r); /* no libgcc division */
+    return r < 0 ? q - 1 : q;
+#else
     int64_t q = n / d;
     return (n % d != 0 && n < 0) ? q - 1 : q;
+#endif
 }
 
 /* round(n / d), half up, d > 0 */

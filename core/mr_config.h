@@ -135,6 +135,37 @@
 #endif
 #endif
 
+/** 64-bit divisions on a 32-bit hardware divide (core/mr_div32.c and
+ * mr_internal.h), for targets that divide 32 bits in hardware but not 64:
+ * Cortex-M3/M4/M7/M23/M33 (UDIV), RV32 with M (DIVU). Without it GCC calls
+ * libgcc's __aeabi_ldivmod / __udivmoddi4 (__divdi3 on RV32) for every
+ * 64-bit division, about 70 instructions each on Cortex-M3. With it the
+ * core's divisions (triangle setup, projection and 1/w, perspective
+ * colour, lines, clipping) take an exact long division in base 2^16 on
+ * the 32-bit divide (Knuth's algorithm D, the divisor normalized by a
+ * leading-zero count: two digit steps, one for quotients below 2^16, a
+ * single UDIV when the dividend fits 32 bits; a reciprocal shared by the
+ * three colour channels), and mr_rsqrt64's root a Karatsuba step on one
+ * 32-bit divide instead of 32 bit-by-bit steps. Quotients and remainders
+ * are the C operators', the root the same integer: the same pixels.
+ * Cost: on Cortex-M3 about 4.9 KB more code at -O2 (core 83.4 KB instead
+ * of 78.5 KB: the digit steps inlined in the triangle setup and the
+ * projection), 1.5 KB at -Os, up to 48 bytes more in a stack frame.
+ * Gain (make bench-targets, m3): sphere 3.83 M -> 3.02 M instructions per
+ * frame, lights 10.49 M -> 6.80 M, wire 18.34 M -> 14.47 M. Default: on
+ * for 32-bit Arm with __ARM_FEATURE_IDIV and RV32 with __riscv_div, off
+ * elsewhere (64-bit hosts divide 64 bits in hardware; Armv6-M takes
+ * MR_SOFT_DIV, mr_internal.h, which has priority). 1 on a host compiles
+ * it there (tests/test_div.c, tools/bench/cmp_builds.sh). */
+#ifndef MR_HW_DIV32
+#if (defined(__arm__) && defined(__ARM_FEATURE_IDIV)) ||                    \
+    (defined(__riscv) && defined(__riscv_div) && defined(__riscv_xlen) && __riscv_xlen == 32)
+#define MR_HW_DIV32 1
+#else
+#define MR_HW_DIV32 0
+#endif
+#endif
+
 /** Largest number of triangle setup cache entries (mr_frame.c; the number
  * used is the largest power of two that fits). The cache lives in the bin
  * bytes a pass leaves free, one triangle's setup state per entry

@@ -64,6 +64,14 @@ static uint64_t mr_isqrt64(uint64_t n, uint64_t *rem)
 
 static int mr_clz64(uint64_t x)
 {
+#if MR_HW_DIV32
+    /* CLZ of a 32-bit half (mr_internal.h) */
+    if (x == 0)
+        return 64;
+    if ((x >> 32) != 0)
+        return (int)mr_clz32((uint32_t)(x >> 32));
+    return 32 + (int)mr_clz32((uint32_t)x);
+#else
     int n = 0;
     if (x == 0)
         return 64;
@@ -74,6 +82,7 @@ static int mr_clz64(uint64_t x)
     if ((x >> 62) == 0) { n += 2; x <<= 2; }
     if ((x >> 63) == 0) { n += 1; }
     return n;
+#endif
 }
 
 /* ---------------------------------------------------------------- */
@@ -123,12 +132,26 @@ mr_q30_t mr_rsqrt64(uint64_t x, int *shift)
     }
     s = mr_clz64(x) >> 1;
     y = x << (2 * s);              /* [2^62, 2^64) */
+#if MR_HW_DIV32
+    sq = mr_isqrt64_norm(y, &rem); /* the same root on the 32-bit divide */
+#else
     sq = mr_isqrt64(y, &rem);      /* [2^31, 2^32) */
+#endif
     if (rem > sq)
         sq++;
     /* 1/sqrt(x) = 2^s / sqrt(y) = (2^61 / sqrt(y)) * 2^(s - 61) */
     *shift = s - 31;
+#if MR_HW_DIV32
+    /* sq in [2^31, 2^32] (normalized); the quotient < 2^31: two digits
+     * (mr_udiv64_norm), or the shift for sq = 2^32 */
+    uint64_t n = ((uint64_t)1 << 61) + (sq >> 1);
+    uint32_t r;
+    if (sq > 0xFFFFFFFFu)
+        return (mr_q30_t)(n >> 32);
+    return (mr_q30_t)mr_udiv64_norm((uint32_t)sq, 0, n, &r);
+#else
     return (mr_q30_t)((((uint64_t)1 << 61) + (sq >> 1)) / sq);
+#endif
 }
 
 /* ---------------------------------------------------------------- */

@@ -55,7 +55,8 @@ static uint16_t clamp_u16(int64_t v, int64_t hi)
 }
 
 /* 1/w of project() for 1 <= w < 2^31 into p->invw_m, p->invw_e; dw is w
- * prepared by mr_divisor_prep (used only without a hardware divide). */
+ * prepared by mr_divisor_prep (used only without a hardware divide or
+ * with MR_HW_DIV32). */
 static inline __attribute__((always_inline)) void mr_invw(int64_t w, const mr_divisor *dw,
                                                           mr_pproj *p)
 {
@@ -64,6 +65,11 @@ static inline __attribute__((always_inline)) void mr_invw(int64_t w, const mr_di
      * (mr_invw_soft, checked against it for every w < 2^31) */
     (void)w;
     mr_invw_soft(dw, &p->invw_m, &p->invw_e);
+#elif MR_HW_DIV32
+    /* the same without the 64-bit divide: one digit step (mr_invw_hw,
+     * checked against it for every w < 2^22 and at random) */
+    (void)w;
+    mr_invw_hw(dw, &p->invw_m, &p->invw_e);
 #else
     (void)dw;
     uint64_t v = ((uint64_t)1 << 62) / (uint64_t)w; /* 2^31 .. 2^62 */
@@ -127,6 +133,17 @@ static inline uint32_t udiv_q20(const mr_divisor *v, uint64_t n)
     uint32_t q = mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
     return q | mr_div_digit(v, &h, l & 0xFFu, 8);
 }
+#elif MR_HW_DIV32
+/* floor(n / d) for d < 2^32 prepared by mr_divisor_prep (v) and n < 2^32
+ * d: one 32-bit divide for a 32-bit n, else mr_udiv64_norm (one digit
+ * step for the quotients below about 2^16) */
+static inline uint32_t udiv_q32(const mr_divisor *v, uint32_t d, uint64_t n)
+{
+    uint32_t r;
+    if ((n >> 32) == 0)
+        return (uint32_t)n / d;
+    return mr_udiv64_norm(v->dn, v->s, n, &r);
+}
 #endif
 
 /* project() of an inside point (outcode 0; w: clip[3], or 1 where that
@@ -140,8 +157,9 @@ static inline __attribute__((always_inline)) void project_in(const mr_q16_t clip
                                                              mr_pproj *p)
 {
     int64_t r, half = w / 2;
-#if MR_MUL32_ONLY
-    /* c + w and w - y in [0, 2^32 - 2] (w < 2^31), W8, H8 < 2^19 */
+#if MR_MUL32_ONLY || MR_HW_DIV32
+    /* c + w and w - y in [0, 2^32 - 2] (w < 2^31), W8, H8 < 2^19: one
+     * 32x32->64 product (inline without a 64-bit multiplier) */
     int64_t px = (int64_t)mr_umul64((uint32_t)(clip[0] + w), (uint32_t)W8);
     int64_t py = (int64_t)mr_umul64((uint32_t)(w - clip[1]), (uint32_t)H8);
 #else
@@ -161,6 +179,19 @@ static inline __attribute__((always_inline)) void project_in(const mr_q16_t clip
         mr_invw(w, &dw, p);
         return;
     }
+#elif MR_HW_DIV32
+    /* numerators >= 0 below 2^32 times their divisor (quotients <= 2 W8,
+     * 2 H8 (< 2^20) and 65535), both divisors prepared (2 w < 2^32):
+     * udiv_q32 */
+    (void)r;
+    uint32_t ux = udiv_q32(&dw, (uint32_t)w, (uint64_t)(px + half));
+    uint32_t uy = udiv_q32(&dw, (uint32_t)w, (uint64_t)(py + half));
+    p->x_q4 = (uint16_t)(ux > xmax ? xmax : ux);
+    p->y_q4 = (uint16_t)(uy > ymax ? ymax : uy);
+    p->z16 = (uint16_t)udiv_q32(&d2w, 2u * (uint32_t)w,
+                                mr_umul64((uint32_t)(clip[2] + w), 65535u) + (uint64_t)w);
+    mr_invw(w, &dw, p);
+    return;
 #endif
     int64_t qx = mr_sdiv64_by(&dw, px + half, w, &r);
     int64_t qy = mr_sdiv64_by(&dw, py + half, w, &r);
@@ -580,9 +611,17 @@ static void window_q16(const mr_ctx *ctx, const mr_q16_t c[4], mr_q16_t out[3])
 {
     int64_t w = c[3] < 1 ? 1 : c[3];
     int64_t W = ctx->tgt.width_px, H = ctx->tgt.height_px;
+#if MR_HW_DIV32
+    /* the same C quotients through mr_sdiv64 (no libgcc division) */
+    int64_t r;
+    out[0] = mr_sat32(mr_sdiv64((((int64_t)c[0] + w) * W) * 32768, w, &r));
+    out[1] = mr_sat32(mr_sdiv64(((w - (int64_t)c[1]) * H) * 32768, w, &r));
+    int64_t z = mr_sdiv64(((int64_t)c[2] + w) * 32768, w, &r);
+#else
     out[0] = mr_sat32(((((int64_t)c[0] + w) * W) * 32768) / w);
     out[1] = mr_sat32((((w - (int64_t)c[1]) * H) * 32768) / w);
     int64_t z = (((int64_t)c[2] + w) * 32768) / w;
+#endif
     out[2] = (mr_q16_t)(z < 0 ? 0 : z > MR_Q16_ONE ? MR_Q16_ONE : z);
 }
 

@@ -187,6 +187,15 @@ static inline int64_t mr_smul64_fit(int64_t a, int64_t b)
 #endif
 #endif
 
+/* MR_HW_DIV32 (mr_config.h): 64-bit divisions on the 32-bit hardware
+ * divide (mr_div32.c and the inline digit steps below, checked against
+ * the C operators by tests/test_div.c on the host); MR_SOFT_DIV has
+ * priority (its routines take the divisions then). */
+#if MR_SOFT_DIV
+#undef MR_HW_DIV32
+#define MR_HW_DIV32 0
+#endif
+
 /* The routines for targets without a hardware divide (MR_SOFT_DIV; the
  * inline ones compile anywhere, tests/test_softdiv.c checks them on the
  * host). (mr_softdiv.c) floor(n / d) and *rem = n mod d for d != 0 and
@@ -311,15 +320,103 @@ static inline uint32_t mr_udiv64_by(const mr_divisor *v, uint64_t n, uint32_t *r
     return q;
 }
 
+#if MR_HW_DIV32
+/* The number of leading zero bits of x != 0: CLZ where the target has
+ * one (Armv7-M, Armv8-M Mainline, RISC-V Zbb, hosts), else five halving
+ * steps (Armv8-M Baseline, RV32IM: no libgcc __clzsi2 call). */
+static inline unsigned mr_clz32(uint32_t x)
+{
+#if defined(__ARM_FEATURE_CLZ) || defined(__riscv_zbb) || !(defined(__arm__) || defined(__riscv))
+    return (unsigned)__builtin_clz(x);
+#else
+    unsigned n = 0;
+    if ((x >> 16) == 0) { n = 16; x <<= 16; }
+    if ((x >> 24) == 0) { n += 8; x <<= 8; }
+    if ((x >> 28) == 0) { n += 4; x <<= 4; }
+    if ((x >> 30) == 0) { n += 2; x <<= 2; }
+    if ((x >> 31) == 0) { n += 1; }
+    return n;
+#endif
+}
+
+/* One digit of a long division in base b = 2^16 on the 32-bit divide
+ * (Knuth 4.3.1 algorithm D, steps D3-D4, as Hacker's Delight divlu):
+ * floor((r b + u) / vn) for a normalized divisor vn = vn1 b + vn0 >= 2^31
+ * (vn1 >= b/2), a partial remainder r < vn and a digit u < b; r becomes
+ * the remainder (< vn). The digit q is below b (r < vn). The estimate
+ * qh = floor(r / vn1), rh = r - qh vn1, is at least q and at most b + 1
+ * (r < (vn1 + 1) b). qh vn > r b + u, i.e. qh too large, is exactly
+ * qh vn0 > rh b + u (the divisor has two digits): while that holds, qh - 1
+ * and rh + vn1, stopping when rh >= b, where it can no longer hold
+ * (after a decrement qh <= b: qh vn0 <= b (b - 1) < b^2 <= rh b; the exit
+ * keeps rh b within 32 bits). That test alone also catches qh >= b (Hacker's
+ * Delight tests it separately): then rh = r - qh vn1 < vn0 - (qh - b)
+ * vn1 <= vn0 (r < vn1 b + vn0), so rh b + u < vn0 b <= qh vn0; after the one
+ * decrement from b + 1 rh + vn1 < vn0 again (and < b, no exit). At most
+ * two corrections; the products fit 32 bits (qh <= b + 1, vn0 < b, rh < b
+ * in the test). r b + u - q vn lies in [0, vn): computed modulo 2^32 it
+ * is exact. */
+static inline uint32_t mr_div_digit16(uint32_t *r, uint32_t u, uint32_t vn)
+{
+    uint32_t vn1 = vn >> 16, vn0 = vn & 0xFFFFu;
+    uint32_t qh = *r / vn1, rh = *r - qh * vn1;
+    while (qh * vn0 > ((rh << 16) | u)) {
+        qh--;
+        rh += vn1;
+        if (rh > 0xFFFFu)
+            break;
+    }
+    *r = ((*r << 16) | u) - qh * vn;
+    return qh;
+}
+
+/* floor(n / d) and *rem = n mod d for n < 2^32 d, from the normalized
+ * divisor dn = d 2^s (s = mr_clz32(d)): N = n 2^s (< 2^32 dn: its high
+ * word h, below dn, is the first partial remainder) by dn in two base
+ * 2^16 digits (mr_div_digit16). When h < dn >> 16 the first digit is 0
+ * (h 2^16 + the next 16 bits < (dn >> 16) 2^16 <= dn) and that value is
+ * the partial remainder: one digit step, for the quotients below about
+ * 2^16 (projection). The remainder is shifted back: N mod dn =
+ * (n mod d) 2^s. */
+static inline uint32_t mr_udiv64_norm(uint32_t dn, unsigned s, uint64_t n, uint32_t *rem)
+{
+    uint32_t h = (uint32_t)(n >> 32), l = (uint32_t)n, q;
+    h = (h << s) | (l >> 1 >> (31u - s)); /* s = 0 safe: l >> 32 avoided */
+    l <<= s;
+    if (h < (dn >> 16)) {
+        h = (h << 16) | (l >> 16);
+        q = 0;
+    } else {
+        q = mr_div_digit16(&h, l >> 16, dn) << 16;
+    }
+    q |= mr_div_digit16(&h, l & 0xFFFFu, dn);
+    *rem = h >> s;
+    return q;
+}
+
+/* (mr_div32.c) n / d and *rem = n % d for any n and d != 0: a 32-bit
+ * divide for the high word when it is not below d, then mr_udiv64_norm;
+ * d >= 2^32 from a 64/32 estimate (Hacker's Delight divDU). */
+uint64_t mr_udiv64(uint64_t n, uint64_t d, uint64_t *rem);
+#endif
+
 /* A divisor d > 0 prepared for several mr_sdiv64_by (the same quotients as
  * mr_sdiv64, without a hardware divide one normalization for all):
  * mr_divisor_of(d) for d < 2^31, else dn = 0 (mr_sdiv64_by then falls
- * back to mr_sdiv64). Elsewhere nothing (dn = 0, unused). */
+ * back to mr_sdiv64). With MR_HW_DIV32, d < 2^32: dn = d 2^s normalized
+ * to [2^31, 2^32) (s = mr_clz32(d), R unused), else dn = 0. Elsewhere
+ * nothing (dn = 0, unused). */
 static inline mr_divisor mr_divisor_prep(int64_t d)
 {
 #if MR_SOFT_DIV
     if (d < 0x80000000)
         return mr_divisor_of((uint32_t)d);
+#elif MR_HW_DIV32
+    if ((uint64_t)d <= 0xFFFFFFFFu) {
+        unsigned s = mr_clz32((uint32_t)d);
+        mr_divisor v = {(uint32_t)d << s, 0, s};
+        return v;
+    }
 #else
     (void)d;
 #endif
@@ -328,7 +425,7 @@ static inline mr_divisor mr_divisor_prep(int64_t d)
 }
 
 /* The divisor 2 d from a prepared d (the same dn and R, one less shift;
- * dn = 0 when 2 d >= 2^31). */
+ * dn = 0 when 2 d >= 2^31, with MR_HW_DIV32 2^32). */
 static inline mr_divisor mr_divisor_x2(const mr_divisor *v)
 {
     mr_divisor w;
@@ -357,6 +454,84 @@ static inline void mr_invw_soft(const mr_divisor *v, uint16_t *m, uint8_t *e) /*
     *e = (uint8_t)(16u + v->s);
 }
 
+#if MR_HW_DIV32
+/* project's 1/w mantissa and exponent (see mr_invw_soft) from w's
+ * mr_divisor_prep, 1 <= w < 2^31: for 2^k <= w < 2^(k+1) (k = 31 - s,
+ * dn = w 2^s in [2^31, 2^32)) v = floor(2^62 / w) has 62 - k bits unless
+ * w = 2^k (63 - k), so e = 15 + s and m = floor(2^(16+k) / w) =
+ * floor(2^47 / dn), one base-2^16 digit from the partial remainder
+ * 2^31 < dn, in [2^15, 2^16); for dn = 2^31, m = 2^15 and e = 16 + s. */
+static inline void mr_invw_hw(const mr_divisor *v, uint16_t *m, uint8_t *e) /* v: w's */
+{
+    if (v->dn == 0x80000000u) {
+        *m = 0x8000u;
+        *e = (uint8_t)(16u + v->s);
+        return;
+    }
+    uint32_t r = 0x80000000u;
+    *m = (uint16_t)mr_div_digit16(&r, 0, v->dn);
+    *e = (uint8_t)(15u + v->s);
+}
+
+/* R = floor(2^56 / dn) in (2^24, 2^25] for a normalized dn (dn >= 2^31),
+ * two digits: the reciprocal of mr_frac24 */
+static inline uint32_t mr_recip56(uint32_t dn)
+{
+    uint32_t r;
+    return mr_udiv64_norm(dn, 0, (uint64_t)1 << 56, &r);
+}
+
+/* floor(m 2^24 / q) for 0 <= m < q < 2^31, from q's mr_divisor_prep (dn =
+ * q 2^s) and R = mr_recip56(dn) (the perspective colours, mr_raster.c):
+ * with x = m 2^s < 2^32 and E = 2^56 / dn - R in [0, 1), x R / 2^32 =
+ * m 2^24 / q - x E / 2^32 lies less than 1 below the quotient, so
+ * t = floor(x R / 2^32) is the quotient or one less; m 2^24 - t q is
+ * then in [0, 2 q), below 2^32: exact modulo 2^32, and one compare
+ * corrects t. */
+static inline uint32_t mr_frac24(uint32_t m, uint32_t q, uint32_t s, uint32_t R)
+{
+    uint32_t t = (uint32_t)(mr_umul64(m << s, R) >> 32);
+    if ((m << 24) - t * q >= q)
+        t++;
+    return t;
+}
+
+/* floor(sqrt(y)) and *rem = y - s^2 for y in [2^62, 2^64) (mr_rsqrt64,
+ * mr_fixed.c; s in [2^31, 2^32)), on the 32-bit divide instead of 32
+ * steps of 64-bit bit-by-bit root. One step of Zimmermann's Karatsuba
+ * square root (1999) in base b = 2^16, y = hi b^2 + a1 b + a0 with
+ * hi >= b^2 / 4: s1 = floor(sqrt(hi)) and r1 = hi - s1^2 (in [0, 2 s1]),
+ * q = floor((r1 b + a1) / (2 s1)) (<= b), s = s1 b + q and r = (r1 b + a1
+ * - 2 q s1) b + a0 - q^2; r < 0 (at most once) is corrected by s - 1,
+ * r + 2 s - 1. s1 by integer Newton, x <- floor((x + floor(hi / x)) / 2),
+ * from a tangent of sqrt (above it: sqrt is concave) at 2^30 or 2^32,
+ * whose floor is at least s1: the iterates stay >= s1 and decrease
+ * until the first that does not, s1. q = floor(floor((r1 b + a1) / 2) /
+ * s1), a dividend below 2^32 (r1 < 2^17); r1 b + a1 - 2 q s1 in [0, 2 s1)
+ * is exact modulo 2^32. */
+static inline uint32_t mr_isqrt64_norm(uint64_t y, uint64_t *rem)
+{
+    uint32_t hi = (uint32_t)(y >> 32), lo = (uint32_t)y;
+    uint32_t x = hi < 0x80000000u ? (hi >> 16) + 0x4000u : (hi >> 17) + 0x8000u;
+    uint32_t t = (x + hi / x) >> 1;
+    while (t < x) {
+        x = t;
+        t = (x + hi / x) >> 1;
+    }
+    uint32_t r1 = hi - x * x;
+    uint32_t q = ((r1 << 15) | (lo >> 17)) / x;
+    uint32_t u = ((r1 << 16) | (lo >> 16)) - 2u * q * x;
+    uint64_t s = ((uint64_t)x << 16) + q;
+    int64_t r = (int64_t)(((uint64_t)u << 16) | (lo & 0xFFFFu)) - (int64_t)mr_umul64(q, q);
+    if (r < 0) {
+        r += (int64_t)(2u * s - 1u);
+        s--;
+    }
+    *rem = (uint64_t)r;
+    return (uint32_t)s;
+}
+#endif
+
 /* a / d truncated toward zero (C), d > 0; *rem = a % d (the sign of a). */
 static inline int64_t mr_sdiv64(int64_t a, int64_t d, int64_t *rem)
 {
@@ -371,9 +546,29 @@ static inline int64_t mr_sdiv64(int64_t a, int64_t d, int64_t *rem)
         *rem = r;
         return q;
     }
+#elif MR_HW_DIV32
+    /* |a| by d; a dividend and divisor of 32 bits take one 32-bit divide
+     * inline (the edge walks' quotients), the rest mr_udiv64. The
+     * negations are modulo 2^64 (a = -2^63, d = 1: q = 2^63). */
+    uint64_t ua = a < 0 ? 0u - (uint64_t)a : (uint64_t)a, q, r;
+    if (((ua | (uint64_t)d) >> 32) == 0) {
+        uint32_t n32 = (uint32_t)ua, d32 = (uint32_t)d, q32 = n32 / d32;
+        q = q32;
+        r = n32 - q32 * d32;
+    } else {
+        q = mr_udiv64(ua, (uint64_t)d, &r);
+    }
+    if (a < 0) {
+        *rem = (int64_t)(0u - r);
+        return (int64_t)(0u - q);
+    }
+    *rem = (int64_t)r;
+    return (int64_t)q;
 #endif
+#if !MR_HW_DIV32
     *rem = a % d; /* NOLINT(clang-analyzer-core.DivideZero): d > 0 (contract) */
     return a / d;
+#endif
 }
 
 /* mr_sdiv64(a, d, rem) with d prepared by mr_divisor_prep(d) (or
@@ -385,6 +580,26 @@ static inline __attribute__((always_inline)) int64_t mr_sdiv64_by(const mr_divis
     uint64_t ua = a < 0 ? 0u - (uint64_t)a : (uint64_t)a;
     if (v->dn != 0 && (ua >> 32) < (uint64_t)d) {
         uint32_t r, q = mr_udiv64_by(v, ua, &r);
+        if (a < 0) {
+            *rem = -(int64_t)r;
+            return -(int64_t)q;
+        }
+        *rem = r;
+        return q;
+    }
+#elif MR_HW_DIV32
+    /* dn != 0: d < 2^32; a quotient of 32 bits from one 32-bit divide
+     * (dividend of 32 bits) or mr_udiv64_norm with the prepared dn, s */
+    uint64_t ua = a < 0 ? 0u - (uint64_t)a : (uint64_t)a;
+    uint32_t h = (uint32_t)(ua >> 32);
+    if (v->dn != 0 && h < (uint32_t)d) {
+        uint32_t r, q;
+        if (h == 0) {
+            q = (uint32_t)ua / (uint32_t)d;
+            r = (uint32_t)ua - q * (uint32_t)d;
+        } else {
+            q = mr_udiv64_norm(v->dn, v->s, ua, &r);
+        }
         if (a < 0) {
             *rem = -(int64_t)r;
             return -(int64_t)q;

@@ -58,8 +58,22 @@ static int32_t get24s(const uint8_t *p)
     return (int32_t)(v ^ 0x800000u) - 0x800000;
 }
 
+/* floor(a / b); inline with MR_HW_DIV32 (see below) */
+#if MR_HW_DIV32
+static inline int64_t floor_div64(int64_t a, int64_t b) /* b > 0 */
+#else
 static int64_t floor_div64(int64_t a, int64_t b) /* b > 0 */
+#endif
 {
+#if MR_HW_DIV32
+    /* a variable b through mr_sdiv64 (no libgcc 64-bit division); a
+     * constant one (16, visible once inlined) keeps the C division's
+     * shifts */
+    if (!__builtin_constant_p(b)) {
+        int64_t r, q = mr_sdiv64(a, b, &r);
+        return r < 0 ? q - 1 : q;
+    }
+#endif
     int64_t q = a / b;
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }

@@ -839,7 +839,7 @@ typedef struct pgeo {
     int64_t abx, aby, acx, acy, area, half;
     uint64_t ox, oy; /* 16 xl + 8 - ax, 16 y0 + 8 - ay: P of the first value */
     uint32_t sq;     /* the lower bound's step per row */
-#if MR_SOFT_DIV
+#if MR_SOFT_DIV || MR_HW_DIV32
     mr_divisor av;   /* mr_divisor_prep(area), for plane_init's divisions */
 #endif
 } pgeo;
@@ -874,9 +874,10 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
     int64_t half = g->half, area = g->area;
     nx *= (int64_t)1 << F;
     ny *= (int64_t)1 << F;
-#if MR_SOFT_DIV
-    /* without a hardware divide the planes share the area's normalization
-     * (pgeo.av): mr_sdiv64_by gives div_pos's quotients */
+#if MR_SOFT_DIV || MR_HW_DIV32
+    /* without a hardware divide, or without a 64-bit one, the planes share
+     * the area's normalization (pgeo.av): mr_sdiv64_by gives div_pos's
+     * quotients */
     int64_t r;
     int64_t gx = mr_sdiv64_by(&g->av, nx >= 0 ? nx + half : nx - half, area, &r);
     int64_t gy = mr_sdiv64_by(&g->av, ny >= 0 ? ny + half : ny - half, area, &r);
@@ -948,14 +949,21 @@ static inline uint32_t frac24(uint32_t m, const mr_divisor *v)
     return d | mr_div_digit(v, &r, 0, 12);
 #endif
 }
+#elif MR_HW_DIV32
+/* floor(m 2^24 / q) for m < q: mr_frac24 with q's dn, s and R =
+ * mr_recip56(dn) (persp_rgb) */
+static inline uint32_t frac24(uint32_t m, uint32_t q, const mr_divisor *v)
+{
+    return mr_frac24(m, q, v->s, v->R);
+}
 #endif
 
 /* Perspective colour of one channel from the c*q and q plane values
  * (q >= 1; v: q prepared by mr_divisor_of, used without a hardware
- * divide). */
+ * divide, or by mr_divisor_prep with MR_HW_DIV32). */
 static inline int32_t persp_col(int32_t cq, int32_t q, const mr_divisor *v)
 {
-#if MR_SOFT_DIV
+#if MR_SOFT_DIV || MR_HW_DIV32
     /* the same value as the 64-bit expression below: with m = |cq|, the
      * truncated quotient is +-floor(m 2^24 / q); m >= q makes it at least
      * 2^24 in magnitude, which clamps (2^24 + 2^15 > 2^24 - 1, and
@@ -963,7 +971,11 @@ static inline int32_t persp_col(int32_t cq, int32_t q, const mr_divisor *v)
     uint32_t m = cq < 0 ? 0u - (uint32_t)cq : (uint32_t)cq;
     if (m >= (uint32_t)q)
         return cq < 0 ? 0 : 0xFFFFFF;
+#if MR_SOFT_DIV
     uint32_t d = frac24(m, v);
+#else
+    uint32_t d = frac24(m, (uint32_t)q, v);
+#endif
     if (cq < 0)
         return d > 0x8000u ? 0 : (int32_t)(0x8000u - d);
     return d + 0x8000u > 0xFFFFFFu ? 0xFFFFFF : (int32_t)(d + 0x8000u);
@@ -976,14 +988,20 @@ static inline int32_t persp_col(int32_t cq, int32_t q, const mr_divisor *v)
 /* PERSP_RGB(c0, c1, c2, q, cq0, cq1, cq2): the three perspective colours
  * of a segment end, c_k = persp_col(cq_k, q), q >= 1, from the 32-bit
  * plane sums (the exact plane values, see tri_rows_t). Without a hardware
- * divide one out-of-line call (persp_rgb) that prepares q once for the
- * three quotients and keeps the row loop's registers free; elsewhere three
- * inlined divisions. */
-#if MR_SOFT_DIV
+ * divide, or without a 64-bit one (MR_HW_DIV32), one out-of-line call
+ * (persp_rgb) that prepares q once for the three quotients and keeps the
+ * row loop's registers free; elsewhere three inlined divisions. */
+#if MR_SOFT_DIV || MR_HW_DIV32
 static __attribute__((noinline)) void persp_rgb(int32_t c[3], int32_t q, uint32_t cq0,
                                                 uint32_t cq1, uint32_t cq2)
 {
+#if MR_SOFT_DIV
     mr_divisor v = mr_divisor_of((uint32_t)q);
+#else
+    /* q < 2^31: dn != 0; R for frac24 */
+    mr_divisor v = mr_divisor_prep(q);
+    v.R = mr_recip56(v.dn);
+#endif
     c[0] = persp_col((int32_t)cq0, q, &v);
     c[1] = persp_col((int32_t)cq1, q, &v);
     c[2] = persp_col((int32_t)cq2, q, &v);
@@ -1225,7 +1243,7 @@ static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bve
     pg.acy = (int64_t)c->y_q4 - ay;
     pg.area = area;
     pg.half = area / 2;
-#if MR_SOFT_DIV
+#if MR_SOFT_DIV || MR_HW_DIV32
     pg.av = mr_divisor_prep(area);
 #endif
     pg.ox = (uint64_t)(16 * (int64_t)t->L[0].q + 8 - ax);
