@@ -348,7 +348,7 @@ typedef struct mr_pvert {
 
 /** Post-transform cache entry for indexed drawing (private). */
 typedef struct mr_vcache_entry {
-    uint16_t key;        /**< array index + 1; 0 = empty */
+    uint16_t key;        /**< array index; 0xFFFF = empty (no index) */
     mr_pproj p;
 } mr_vcache_entry;
 /** @endcond */

@@ -64,17 +64,18 @@ static uint64_t mr_isqrt64(uint64_t n, uint64_t *rem)
 
 static int mr_clz64(uint64_t x)
 {
-#if MR_HW_DIV32
-    /* CLZ of a 32-bit half (mr_internal.h) */
     if (x == 0)
         return 64;
+#if MR_HW_DIV32
+    /* CLZ of a 32-bit half (mr_internal.h) */
     if ((x >> 32) != 0)
         return (int)mr_clz32((uint32_t)(x >> 32));
     return 32 + (int)mr_clz32((uint32_t)x);
+#elif MR_LANES64 && defined(__GNUC__)
+    /* 64-bit hosts: one instruction, the same count for x != 0 */
+    return __builtin_clzll(x);
 #else
     int n = 0;
-    if (x == 0)
-        return 64;
     if ((x >> 32) == 0) { n += 32; x <<= 32; }
     if ((x >> 48) == 0) { n += 16; x <<= 16; }
     if ((x >> 56) == 0) { n += 8; x <<= 8; }
@@ -134,6 +135,25 @@ mr_q30_t mr_rsqrt64(uint64_t x, int *shift)
     y = x << (2 * s);              /* [2^62, 2^64) */
 #if MR_HW_DIV32
     sq = mr_isqrt64_norm(y, &rem); /* the same root on the 32-bit divide */
+#elif MR_LANES64 && !MR_SOFT_DIV
+    /* 64-bit hosts (a 64-bit divide is one instruction): mr_isqrt64's
+     * floor(sqrt(y)) = q by Newton's steps r' = floor((r + floor(y / r)) / 2)
+     * from r0 >= q. r' = floor((r + y / r) / 2) >= floor(sqrt(y)) = q (r
+     * integer; AM-GM), and r > q gives r > sqrt(y), y / r < r, r' < r:
+     * the steps decrease while r > q and the first r' >= r leaves r = q.
+     * r0 = floor((floor(y / c) + c) / 2) + 1 > (y / c - 1 + c - 1) / 2 + 1
+     * = (y / c + c) / 2 >= sqrt(y) (AM-GM of y / c and c; c ~ 2^31.5
+     * keeps r0 within 7 % of sqrt(y)). Bounds: 2^31 <= q <= r <= r0 < 2^33 and y / r <=
+     * 2^33, no wrap; rem = y - q^2 in [0, 2q], exact in uint64, as
+     * mr_isqrt64's. About 4 steps instead of 32 rounds. */
+    {
+        const uint64_t c = 3037000500u; /* ~2^31.5 */
+        uint64_t r = ((y / c + c) >> 1) + 1u, r1;
+        while ((r1 = (r + y / r) >> 1) < r)
+            r = r1;
+        sq = r;
+        rem = y - r * r;
+    }
 #else
     sq = mr_isqrt64(y, &rem);      /* [2^31, 2^32) */
 #endif

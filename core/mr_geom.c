@@ -42,8 +42,8 @@ void mr_geom_begin_pass(mr_ctx *ctx)
 {
     ctx->in_begin = 0;
     ctx->imm_count = 0;
-    for (unsigned i = 0; i < MR_VCACHE_SIZE; i++)
-        ctx->vcache[i].key = 0;
+    /* the vertex cache is read inside draw_indexed only, which empties
+     * it first */
 }
 
 /* ------------------------------------------------------------------ */
@@ -949,7 +949,7 @@ static __attribute__((noinline)) mr_vcache_entry *cache_miss(mr_ctx *ctx, uint16
 static inline mr_vcache_entry *cache_get(mr_ctx *ctx, uint16_t index)
 {
     mr_vcache_entry *e = &ctx->vcache[index & (MR_VCACHE_SIZE - 1u)];
-    if (e->key == (uint16_t)(index + 1u))
+    if (e->key == index)
         return e;
     return cache_miss(ctx, index);
 }
@@ -962,7 +962,7 @@ static __attribute__((noinline)) mr_vcache_entry *cache_miss(mr_ctx *ctx, uint16
                  obj, MR_Q16_ONE);
     mr_matrix_clip(ctx, obj, clip);
     ctx->stats.vertices_transformed++;
-    e->key = (uint16_t)(index + 1u);
+    e->key = index;
     e->p.outcode = mr_clip_outcode(clip);
     if (e->p.outcode == 0) {
         /* outcode 0 with w <= 0: w = 0 and x = y = z = 0, w = 1 in project() */
@@ -1014,7 +1014,7 @@ static void arr_writeback(arr_src *s)
         if (s->refs[r].p == NULL)
             continue;
         mr_vcache_entry *e = &s->ctx->vcache[s->slot[r]];
-        if (e->key == (uint16_t)(s->refs[r].index + 1u)) {
+        if (e->key == s->refs[r].index) {
             e->p.bin[0] = s->proj[r].bin[0];
             e->p.bin[1] = s->proj[r].bin[1];
         }
@@ -1222,7 +1222,7 @@ static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep
     mr_matrix_clip_w1(&dp->xp, dp->vptr + (uint32_t)index * dp->vstride, clip);
 #endif
     ctx->stats.vertices_transformed++;
-    e->key = (uint16_t)(index + 1u);
+    e->key = index;
     e->p.bin[0] = e->p.bin[1] = MR_NO_VERT;
     /* -w <= c <= w as one unsigned compare of c + w against 2w (w > 0;
      * int64: no wrap); anything else takes the full outcode */
@@ -1320,6 +1320,7 @@ static __attribute__((noinline)) void tri_entries(mr_ctx *ctx, mr_vcache_entry *
     va.p = &e0->p;
     vb.p = &e1->p;
     vc.p = &e2->p;
+    ctx->stats.prims_in--; /* tri() counts it (tris_fast's count) */
     tri(ctx, &va, &vb, &vc);
 }
 
@@ -1338,7 +1339,6 @@ MR_HOT int tri_fast(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e0,
         tri_entries(ctx, e0, e1, e2, x0, x1, x2);
         return 0;
     }
-    ctx->stats.prims_in++;
     int64_t area;
 #if MR_MUL32_ONLY
     if (dp->area32) {
@@ -1408,12 +1408,12 @@ MR_HOT void tri_at(mr_ctx *ctx, const draw_prep *dp, arr_src *s, const uint16_t 
     const unsigned m = MR_VCACHE_SIZE - 1u;
     mr_vcache_entry *vc = ctx->vcache;
     mr_vcache_entry *e0 = &vc[x0 & m], *e1 = &vc[x1 & m], *e2 = &vc[x2 & m];
-    /* x < vertex_count <= 65535 (draw_indexed's check): x + 1 is the key
-     * without truncation */
-    int h0 = e0->key == x0 + 1u, h1 = e1->key == x1 + 1u;
-    int h2 = e2->key == x2 + 1u;
-    if (!(h0 & h1 & h2)) {
+    /* x < vertex_count <= 65535 (draw_indexed's check): x is the key
+     * without truncation; three hits exactly when the or of the xors is 0 */
+    if (((e0->key ^ x0) | (e1->key ^ x1) | (e2->key ^ x2)) != 0) {
+        int h0 = e0->key == x0, h1 = e1->key == x1, h2 = e2->key == x2;
         if (e0 == e1 || e1 == e2 || e0 == e2) {
+            ctx->stats.prims_in--; /* tri() counts it */
             tri_copies(ctx, s, p ? (unsigned)(p - s->indices) : i);
             return;
         }
@@ -1425,8 +1425,10 @@ MR_HOT void tri_at(mr_ctx *ctx, const draw_prep *dp, arr_src *s, const uint16_t 
         if (!h2)
             cache_miss_w1(ctx, dp, e2, (uint16_t)x2);
     }
-    if (tri_fast(ctx, dp, e0, e1, e2, x0, x1, x2) != 0)
+    if (tri_fast(ctx, dp, e0, e1, e2, x0, x1, x2) != 0) {
+        ctx->stats.prims_in--; /* tri() counts it */
         tri_copies(ctx, s, p ? (unsigned)(p - s->indices) : i);
+    }
 }
 
 static __attribute__((noinline)) unsigned tris_fast(mr_ctx *ctx, const draw_prep *dp,
@@ -1434,6 +1436,10 @@ static __attribute__((noinline)) unsigned tris_fast(mr_ctx *ctx, const draw_prep
                                                     const uint16_t *idx, unsigned first)
 {
     const unsigned n = count - count % 3u;
+    /* every triangle counted here, once: tri() counts again the ones
+     * that take tri_entries or tri_copies, which take their count back
+     * first */
+    ctx->stats.prims_in += n / 3u;
 #if defined(__OPTIMIZE_SIZE__)
     for (unsigned i = 0; i < n; i += 3u) {
         if (idx)
@@ -1479,6 +1485,31 @@ static void draw_indexed(mr_ctx *ctx, int mode, unsigned count, const uint16_t *
             const uint32_t c = 0x10000u - n;
             uint32_t a0 = 0, a1 = 0;
             unsigned i = 0;
+#if MR_LANES64
+            /* four indices per 64-bit word (a may_alias load of
+             * 2-byte alignment; the lane order does not matter): lanes
+             * 0, 2 and lanes 1, 3 each in the low halves of the two
+             * 32-bit slots, + c in each slot < 2^17 (no carry from one
+             * slot into the other), so bit 16 or 48 of the or of the
+             * sums is set exactly when some idx >= n */
+            {
+                typedef uint64_t __attribute__((may_alias, aligned(2))) mr_idx4;
+                const uint64_t lo = 0x0000FFFF0000FFFFu, c2 = (uint64_t)c * 0x100000001u;
+                uint64_t b0 = 0, b1 = 0, b2 = 0, b3 = 0;
+                const uint16_t *p = idx, *end = idx + (count & ~7u);
+                for (; p != end; p += 8) {
+                    uint64_t w = *(const mr_idx4 *)(const void *)p;
+                    uint64_t v = *(const mr_idx4 *)(const void *)(p + 4);
+                    b0 |= (w & lo) + c2;
+                    b1 |= ((w >> 16) & lo) + c2;
+                    b2 |= (v & lo) + c2;
+                    b3 |= ((v >> 16) & lo) + c2;
+                }
+                i = count & ~7u;
+                b0 |= b1 | b2 | b3;
+                a0 = (uint32_t)b0 | (uint32_t)(b0 >> 32);
+            }
+#endif
             for (; i + 2u <= count; i += 2u) {
                 a0 |= idx[i] + c;
                 a1 |= idx[i + 1u] + c;
@@ -1496,7 +1527,7 @@ static void draw_indexed(mr_ctx *ctx, int mode, unsigned count, const uint16_t *
     }
     mr_matrix_update(ctx);
     for (unsigned i = 0; i < MR_VCACHE_SIZE; i++)
-        ctx->vcache[i].key = 0;
+        ctx->vcache[i].key = MR_VC_EMPTY;
     arr_src s;
     s.ctx = ctx;
     s.indices = idx;

@@ -616,6 +616,9 @@ static inline __attribute__((always_inline)) int64_t mr_sdiv64_by(const mr_divis
 #define MR_CAP_BIT(cap) (1u << (cap))
 #define MR_ENABLED(ctx, cap) (((ctx)->st.enables & MR_CAP_BIT(cap)) != 0)
 #define MR_NO_VERT 0xFFFFu
+/* mr_vcache_entry.key of an empty slot: no array index (indices are <
+ * vertex_count <= 65535) */
+#define MR_VC_EMPTY 0xFFFFu
 
 /* ------------------------------------------------------------------ */
 /* Matrices (mr_matrix.c)                                               */
