@@ -400,6 +400,47 @@ static inline uint32_t mr_udiv64_norm(uint32_t dn, unsigned s, uint64_t n, uint3
 uint64_t mr_udiv64(uint64_t n, uint64_t d, uint64_t *rem);
 #endif
 
+/* floor(n / d) and *rem = n mod d for d prepared by mr_divisor_of, n <
+ * 2^32 and n < 2^20 d (the quotient below 2^20): N = n 2^s < 2^20 dn, so
+ * N >> 20 < dn (< 2^31, no overflow in either shift) is the partial
+ * remainder above the quotient's 20 bits, and the digits of 12 and 8 bits
+ * take N's bits 19..8 and 7..0, which are those of n << s mod 2^32. A
+ * partial remainder below dn >> 12 gives the digit 0 (as in
+ * mr_udiv64_by). The remainder (n mod d) 2^s shifts back. */
+static inline uint32_t mr_udiv32_q20_by(const mr_divisor *v, uint32_t n, uint32_t *rem)
+{
+    const uint32_t s = v->s, l = n << s;
+    uint32_t h = s >= 20u ? n << (s - 20u) : n >> (20u - s), q = 0;
+    if (h < (v->dn >> 12))
+        h = (h << 12) | ((l >> 8) & 0xFFFu);
+    else
+        q = mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
+    q |= mr_div_digit(v, &h, l & 0xFFu, 8);
+    *rem = h >> s;
+    return q;
+}
+
+/* floor(x / d) and *rem = x - d floor(x / d) in [0, d), for d prepared by
+ * mr_divisor_of and |x| < 2^20 d (mr_udiv32_q20_by of |x|, then the
+ * floor of a negative inexact quotient one lower, the remainder d - r) */
+static inline __attribute__((always_inline)) int32_t mr_floor_div32_by(const mr_divisor *v,
+                                                                       int32_t x, uint32_t d,
+                                                                       uint32_t *rem)
+{
+    uint32_t u = x < 0 ? 0u - (uint32_t)x : (uint32_t)x, r;
+    uint32_t q = mr_udiv32_q20_by(v, u, &r); /* q < 2^20 */
+    if (x >= 0) {
+        *rem = r;
+        return (int32_t)q;
+    }
+    if (r == 0) {
+        *rem = 0;
+        return -(int32_t)q;
+    }
+    *rem = d - r;
+    return -(int32_t)q - 1;
+}
+
 /* A divisor d > 0 prepared for several mr_sdiv64_by (the same quotients as
  * mr_sdiv64, without a hardware divide one normalization for all):
  * mr_divisor_of(d) for d < 2^31, else dn = 0 (mr_sdiv64_by then falls

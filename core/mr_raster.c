@@ -784,6 +784,50 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
      * (thr 1) */
     int64_t dx = (int64_t)q->x_q4 - p->x_q4;
     int64_t dy = (int64_t)q->y_q4 - p->y_q4;
+#if MR_SOFT_DIV
+    /* |dx|, |dy| < 2^16 and the row offsets < 2^20: int32 factors */
+    const int32_t fy = 16 * (int32_t)y + 8 - (int32_t)p->y_q4;
+    const int32_t fx = 8 - (int32_t)p->x_q4;
+    int64_t D = lower ? -16 * dy : 16 * dy;
+    /* without a hardware divide both divisions share D's normalization;
+     * D = 16 |dy| is in [16, 2^20) (so mr_divisor_prep(D) is
+     * mr_divisor_of(D)) and |S| = 16 |dx| < 2^20 <= 2^20 D: the step is a
+     * 32-bit division with a quotient below 2^20 (mr_floor_div32_by, the
+     * same floor and remainder as floor_divmod_by) */
+    const uint32_t ud = (uint32_t)D;
+    const mr_divisor vd = mr_divisor_of(ud);
+    const int32_t dx32 = (int32_t)dx, dy32 = (int32_t)dy;
+    uint32_t usr;
+    e->sq = mr_floor_div32_by(&vd, lower ? -16 * dx32 : 16 * dx32, ud, &usr);
+    e->sr = (int32_t)usr;
+    e->D = (int32_t)ud;
+    /* the bound's numerator x = -N = e0 (lower: q = -floor(-N / D)) or
+     * N = e0 - 1: when |dx|, |dy|, |fy| and |fx| (the factors of e0) are
+     * all below 2^15, both products are below 2^30 in magnitude and e0
+     * (and e0 - 1) fits int32; then with |x| < 2^20 D the 32-bit division */
+    uint32_t fa = (uint32_t)(dx32 < 0 ? -dx32 : dx32) | (uint32_t)(dy32 < 0 ? -dy32 : dy32) |
+                  (uint32_t)(fy < 0 ? -fy : fy) | (uint32_t)(fx < 0 ? -fx : fx);
+    if (fa < 0x8000u) {
+        int32_t x = (int32_t)((uint32_t)dx32 * (uint32_t)fy - (uint32_t)dy32 * (uint32_t)fx);
+        if (!lower)
+            x -= 1; /* e0 > -2^31 */
+        uint32_t ux = x < 0 ? 0u - (uint32_t)x : (uint32_t)x, ur;
+        if ((ux >> 20) < ud) {
+            int32_t qx = mr_floor_div32_by(&vd, x, ud, &ur);
+            e->q = lower ? -qx : qx;
+            e->r = (int32_t)ur;
+            return;
+        }
+    }
+    int64_t e0 = mr_smul64(dx32, fy) - mr_smul64(dy32, fx);
+    int64_t r, N = lower ? -e0 : e0 - 1;
+    if (lower) { /* q = ceil(N / D) = -floor(-N / D), N = q D - r */
+        e->q = (int32_t)-floor_divmod_by(&vd, -N, D, &r);
+    } else {
+        e->q = (int32_t)floor_divmod_by(&vd, N, D, &r);
+    }
+    e->r = (int32_t)r;
+#else
     /* |dx|, |dy| < 2^16 and the row offsets < 2^20: int32 factors */
     int64_t e0 = mr_smul64((int32_t)dx, 16 * (int32_t)y + 8 - p->y_q4) -
                  mr_smul64((int32_t)dy, 8 - (int32_t)p->x_q4);
@@ -797,27 +841,17 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
         S = 16 * dx;
         D = 16 * dy;
     }
-#if MR_SOFT_DIV
-    /* without a hardware divide both divisions share D's normalization */
-    const mr_divisor vd = mr_divisor_prep(D);
-    int64_t r, sr, sq = floor_divmod_by(&vd, S, D, &sr);
-    if (lower) { /* q = ceil(N / D) = -floor(-N / D), N = q D - r */
-        e->q = (int32_t)-floor_divmod_by(&vd, -N, D, &r);
-    } else {
-        e->q = (int32_t)floor_divmod_by(&vd, N, D, &r);
-    }
-#else
     int64_t r, sr, sq = floor_divmod(S, D, &sr);
     if (lower) { /* q = ceil(N / D) = -floor(-N / D), N = q D - r */
         e->q = (int32_t)-floor_divmod(-N, D, &r);
     } else {
         e->q = (int32_t)floor_divmod(N, D, &r);
     }
-#endif
     e->r = (int32_t)r;
     e->sq = (int32_t)sq;
     e->sr = (int32_t)sr;
     e->D = (int32_t)D;
+#endif
 }
 
 /* A plane: value at pixel centre P (Q4) = base + (gx (Px - ax) + gy (Py - ay)) >> 4
@@ -842,6 +876,12 @@ typedef struct pgeo {
 #if MR_SOFT_DIV || MR_HW_DIV32
     mr_divisor av;   /* mr_divisor_prep(area), for plane_init's divisions */
 #endif
+#if MR_MUL32_ONLY
+    /* emax: |abx| | |aby| | |acx| | |acy| (< 2^16, so each of the four is
+     * <= emax); ou, ov: the low words of ox >> 4, oy >> 4 (arithmetic, of
+     * the signed values); ow, owy: ox & 15, oy & 15 (plane_init's t) */
+    uint32_t emax, ou, ov, ow, owy;
+#endif
 } pgeo;
 
 /* The low 64 bits of a b: on targets with 32-bit products only one
@@ -858,38 +898,103 @@ static inline uint64_t mul64_lo(uint64_t a, uint64_t b)
 #endif
 }
 
+#if MR_MUL32_ONLY && MR_SOFT_DIV
+/* div_pos(n 2^k +- half, area) (+ for n >= 0) for an int32 n, 0 < k < 32:
+ * the dividend's magnitude is U = |n| 2^k + half (n < 0: -(n 2^k - half)),
+ * and C truncation gives sign(n) floor(U / area); with area prepared
+ * (area < 2^31) and U < 2^32 area that floor is mr_udiv64_by's (no 64-bit
+ * negations), otherwise mr_sdiv64 of the same dividend */
+static MR_SETUP_INLINE int64_t grad_div32(const pgeo *g, int32_t n, const int k)
+{
+    uint32_t u = n < 0 ? 0u - (uint32_t)n : (uint32_t)n, r;
+    uint64_t U = ((uint64_t)u << k) + (uint64_t)g->half;
+    if (g->av.dn != 0 && (uint32_t)(U >> 32) < (uint32_t)g->area) {
+        uint32_t q = mr_udiv64_by(&g->av, U, &r);
+        return n < 0 ? -(int64_t)q : (int64_t)q;
+    }
+    int64_t nk = (int64_t)n * ((int64_t)1 << k), rr;
+    return mr_sdiv64(nk >= 0 ? nk + g->half : nk - g->half, g->area, &rr);
+}
+#endif
+
 /* A plane's x gradient, its value at (xl, y0) (the first row's lower
  * bound) and its step to the next row's bound, gy + gx sq (mod 2^32). */
 static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *sto, int64_t fa,
                                        int64_t fb, int64_t fc, int F, const pgeo *g,
-                                       int64_t bias)
+                                       int64_t bias, const int vbits)
 {
+    /* vbits: the values' differences are below 2^vbits in magnitude (the
+     * caller's bound, a constant) */
     int64_t db = fb - fa, dc = fc - fa;
     /* |db|, |dc| < 2^24 (values below 255 2^16), edge vectors < 2^16:
      * int32 factors */
     int32_t db32 = (int32_t)db, dc32 = (int32_t)dc;
-    int64_t nx = (mr_smul64(db32, (int32_t)g->acy) - mr_smul64(dc32, (int32_t)g->aby)) * 16;
-    int64_t ny = (mr_smul64(dc32, (int32_t)g->abx) - mr_smul64(db32, (int32_t)g->acx)) * 16;
+    int64_t nx, ny, gx, gy;
     /* round to nearest: gradients in 2^F units per pixel */
     int64_t half = g->half, area = g->area;
-    nx *= (int64_t)1 << F;
-    ny *= (int64_t)1 << F;
+#if MR_MUL32_ONLY
+    /* |db|, |dc| < 2^vbits and the edge components <= emax < 2^(30 -
+     * vbits): each product is below 2^30 in magnitude and both
+     * differences below 2^31, so 32-bit products give them exactly (no
+     * 32x32->64 products). Affine colours (vbits 8) always qualify. */
+    if (vbits <= 20 && (vbits <= 14 || g->emax < (1u << (30 - vbits)))) {
+        int32_t ax32 = (int32_t)((uint32_t)db32 * (uint32_t)g->acy -
+                                 (uint32_t)dc32 * (uint32_t)g->aby);
+        int32_t ay32 = (int32_t)((uint32_t)dc32 * (uint32_t)g->abx -
+                                 (uint32_t)db32 * (uint32_t)g->acx);
+#if MR_SOFT_DIV
+        gx = grad_div32(g, ax32, F + 4);
+        gy = grad_div32(g, ay32, F + 4);
+        goto grads;
+#else
+        nx = (int64_t)ax32 * ((int64_t)1 << (F + 4));
+        ny = (int64_t)ay32 * ((int64_t)1 << (F + 4));
+#endif
+    } else
+#else
+    (void)vbits;
+#endif
+    {
+        nx = (mr_smul64(db32, (int32_t)g->acy) - mr_smul64(dc32, (int32_t)g->aby)) * 16;
+        ny = (mr_smul64(dc32, (int32_t)g->abx) - mr_smul64(db32, (int32_t)g->acx)) * 16;
+        nx *= (int64_t)1 << F;
+        ny *= (int64_t)1 << F;
+    }
 #if MR_SOFT_DIV || MR_HW_DIV32
     /* without a hardware divide, or without a 64-bit one, the planes share
      * the area's normalization (pgeo.av): mr_sdiv64_by gives div_pos's
      * quotients */
     int64_t r;
-    int64_t gx = mr_sdiv64_by(&g->av, nx >= 0 ? nx + half : nx - half, area, &r);
-    int64_t gy = mr_sdiv64_by(&g->av, ny >= 0 ? ny + half : ny - half, area, &r);
+    gx = mr_sdiv64_by(&g->av, nx >= 0 ? nx + half : nx - half, area, &r);
+    gy = mr_sdiv64_by(&g->av, ny >= 0 ? ny + half : ny - half, area, &r);
 #else
-    int64_t gx = div_pos(nx >= 0 ? nx + half : nx - half, area);
-    int64_t gy = div_pos(ny >= 0 ? ny + half : ny - half, area);
+    gx = div_pos(nx >= 0 ? nx + half : nx - half, area);
+    gy = div_pos(ny >= 0 ? ny + half : ny - half, area);
 #endif
+#if MR_MUL32_ONLY && MR_SOFT_DIV
+grads:
+#endif
+#if MR_MUL32_ONLY
+    /* floor((gx ox + gy oy) / 16) mod 2^32 with 32-bit products: with
+     * gx = 16 a + b, ox = 16 u + w (b, w in [0, 16), a, u floors), gy =
+     * 16 c + d, oy = 16 v + w',
+     *   gx ox + gy oy = 16 (gx u + a w + gy v + c w') + (b w + d w'),
+     * 0 <= b w + d w' <= 450, so the floor is gx u + a w + gy v + c w' +
+     * ((b w + d w') >> 4), and mod 2^32 each product needs only its
+     * factors' low words (a's: bits 4..35 of gx) */
+    uint32_t gxl = (uint32_t)gx, gyl = (uint32_t)gy;
+    uint32_t ga = (gxl >> 4) | ((uint32_t)((uint64_t)gx >> 32) << 28);
+    uint32_t gc = (gyl >> 4) | ((uint32_t)((uint64_t)gy >> 32) << 28);
+    uint32_t t4 = gxl * g->ou + ga * g->ow + gyl * g->ov + gc * g->owy +
+                  (((gxl & 15u) * g->ow + (gyl & 15u) * g->owy) >> 4);
+#else
     uint64_t t = mul64_lo((uint64_t)gx, g->ox) + mul64_lo((uint64_t)gy, g->oy);
     /* the value is kept mod 2^32: of the floor shift t >> 4 (arithmetic)
      * only bits 4..35 of the wrapped sum matter, the logical shift's */
+    uint32_t t4 = (uint32_t)(t >> 4);
+#endif
     *gxo = (uint32_t)gx;
-    *vo = (uint32_t)((fa << F) + bias) + (uint32_t)(t >> 4);
+    *vo = (uint32_t)((fa << F) + bias) + t4;
     *sto = (uint32_t)gy + (uint32_t)gx * g->sq;
 }
 
@@ -978,7 +1083,10 @@ static inline int32_t persp_col(int32_t cq, int32_t q, const mr_divisor *v)
 #endif
     if (cq < 0)
         return d > 0x8000u ? 0 : (int32_t)(0x8000u - d);
-    return d + 0x8000u > 0xFFFFFFu ? 0xFFFFFF : (int32_t)(d + 0x8000u);
+    /* d < 2^24: d + 2^15 < 2^25, above 2^24 - 1 exactly when bit 24 is
+     * set (one shift, no second constant) */
+    uint32_t x = d + 0x8000u;
+    return (x >> 24) != 0 ? 0xFFFFFF : (int32_t)x;
 #else
     (void)v;
     return clamp_colour16((((int64_t)cq * ((int64_t)1 << 24)) / q) + 0x8000); /* cq may be < 0 */
@@ -996,7 +1104,16 @@ static __attribute__((noinline)) void persp_rgb(int32_t c[3], int32_t q, uint32_
                                                 uint32_t cq1, uint32_t cq2)
 {
 #if MR_SOFT_DIV
-    mr_divisor v = mr_divisor_of((uint32_t)q);
+    /* the q plane is in 2^14 units of q < 2^16: most segment ends have q
+     * in [2^29, 2^30), normalized by one shift: mr_divisor_of(2 q) (no
+     * shift steps) with s one more is mr_divisor_of(q) (the same dn) */
+    mr_divisor v;
+    if (((uint32_t)q >> 29) == 1u) {
+        v = mr_divisor_of((uint32_t)q << 1);
+        v.s += 1u;
+    } else {
+        v = mr_divisor_of((uint32_t)q);
+    }
 #else
     /* q < 2^31: dn != 0; R for frac24 */
     mr_divisor v = mr_divisor_prep(q);
@@ -1193,8 +1310,24 @@ static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bve
     if (row0 > row1 || row0 >= rb->row_hi)
         return 0;
     int64_t ax = a->x_q4, ay = a->y_q4;
+#if MR_MUL32_ONLY
+    /* eor: the edge components' magnitudes OR-ed (each < 2^16 and <=
+     * eor; the same for the swapped winding below, pgeo.emax): all below
+     * 2^15 make both products below 2^30 in magnitude and the area fits
+     * int32 (32-bit products, no 64-bit ones) */
+    const int32_t e_bx = (int32_t)b->x_q4 - (int32_t)ax, e_by = (int32_t)b->y_q4 - (int32_t)ay;
+    const int32_t e_cx = (int32_t)c->x_q4 - (int32_t)ax, e_cy = (int32_t)c->y_q4 - (int32_t)ay;
+    const uint32_t eor =
+        (uint32_t)(e_bx < 0 ? -e_bx : e_bx) | (uint32_t)(e_by < 0 ? -e_by : e_by) |
+        (uint32_t)(e_cx < 0 ? -e_cx : e_cx) | (uint32_t)(e_cy < 0 ? -e_cy : e_cy);
+    int64_t area = eor < 0x8000u
+                       ? (int64_t)(int32_t)((uint32_t)e_bx * (uint32_t)e_cy -
+                                            (uint32_t)e_cx * (uint32_t)e_by)
+                       : mr_smul64(e_bx, e_cy) - mr_smul64(e_cx, e_by);
+#else
     int64_t area = mr_smul64((int32_t)b->x_q4 - (int32_t)ax, (int32_t)c->y_q4 - (int32_t)ay) -
                    mr_smul64((int32_t)c->x_q4 - (int32_t)ax, (int32_t)b->y_q4 - (int32_t)ay);
+#endif
     if (area == 0)
         return 0;
     if (area < 0) { /* wound a -> c -> b: (T, M, B) against it flips */
@@ -1249,6 +1382,15 @@ static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bve
     pg.ox = (uint64_t)(16 * (int64_t)t->L[0].q + 8 - ax);
     pg.oy = (uint64_t)(16 * (int64_t)row0 + 8 - ay);
     pg.sq = (uint32_t)t->L[0].sq;
+#if MR_MUL32_ONLY
+    {
+        pg.emax = eor;
+        pg.ou = (uint32_t)((16 * (int64_t)t->L[0].q + 8 - ax) >> 4);
+        pg.ov = (uint32_t)((16 * (int64_t)row0 + 8 - ay) >> 4);
+        pg.ow = (uint32_t)pg.ox & 15u;
+        pg.owy = (uint32_t)pg.oy & 15u;
+    }
+#endif
     uint32_t fl = rb->flags;
     int ztest = (fl & MR_RF_DEPTH_TEST) && rb->depth != NULL;
     int flat = (fl & MR_RF_FLAT) != 0;
@@ -1269,7 +1411,7 @@ static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bve
     t->next_row = (int16_t)row0;
     t->row1 = (int16_t)row1;
 
-    plane_init(&t->gxz, &t->zl, &t->stz, a->z16, b->z16, c->z16, 14, &pg, 1 << 13);
+    plane_init(&t->gxz, &t->zl, &t->stz, a->z16, b->z16, c->z16, 14, &pg, 1 << 13, 16);
     const uint8_t *ca = &a->r, *cb = &b->r, *cc = &c->r;
     t->gxq = t->ql = t->stq = 0;
     if (persp) {
@@ -1280,14 +1422,22 @@ static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bve
         int64_t qa = sa > 15 ? 0 : a->invw_m >> sa;
         int64_t qb = sb > 15 ? 0 : b->invw_m >> sb;
         int64_t qc = sc > 15 ? 0 : c->invw_m >> sc;
-        plane_init(&t->gxq, &t->ql, &t->stq, qa, qb, qc, 14, &pg, 0);
+        plane_init(&t->gxq, &t->ql, &t->stq, qa, qb, qc, 14, &pg, 0, 16);
+#if MR_MUL32_ONLY
+        /* c q < 2^8 2^16: a 32-bit product (no 64-bit multiply call) */
+        for (int k = 0; k < 3; k++)
+            plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], (int32_t)(ca[k] * (uint32_t)qa),
+                       (int32_t)(cb[k] * (uint32_t)qb), (int32_t)(cc[k] * (uint32_t)qc), 6, &pg,
+                       0, 24);
+#else
         for (int k = 0; k < 3; k++)
             plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k] * qa, cb[k] * qb, cc[k] * qc,
-                       6, &pg, 0);
+                       6, &pg, 0, 24);
+#endif
     } else if (smooth) {
         for (int k = 0; k < 3; k++)
             plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k], cb[k], cc[k], 16, &pg,
-                       1 << 15);
+                       1 << 15, 8);
     } else {
         for (int k = 0; k < 3; k++)
             t->gxc[k] = t->cl[k] = t->stc[k] = 0;

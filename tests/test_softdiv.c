@@ -4,7 +4,9 @@
  * host: the reciprocal of mr_divisor_of for every one of its 2^15 inputs
  * (the bound the digit proof rests on), the digit step at the edges of its
  * range and at random, mr_udiv64_32, project's 1/w (mr_invw_soft), the
- * soft mr_sdiv64 and mr_sdiv64_by (prepared divisors, mr_divisor_x2).
+ * soft mr_sdiv64 and mr_sdiv64_by (prepared divisors, mr_divisor_x2),
+ * the 32-bit divisions of quotients below 2^20 (mr_udiv32_q20_by,
+ * mr_floor_div32_by).
  */
 #define MR_SOFT_DIV 1 /* the soft routines, compiled here (the host core has none) */
 #include <stdint.h>
@@ -163,6 +165,76 @@ static void t_sdiv64(void)
     MR_CHECK(bad == 0);
 }
 
+/* mr_udiv32_q20_by and mr_floor_div32_by (the edge walk's 32-bit
+ * divisions) against the C operators: n < 2^32, n < 2^20 d, at the ends
+ * of that range, at multiples of d and their neighbours, and at random,
+ * for d of every bit length below 2^31; the signed floor form for
+ * |x| < 2^20 d, x in int32 (x = -2^31 included where allowed) */
+static int check_q20(uint32_t n, uint32_t d)
+{
+    mr_divisor v = mr_divisor_of(d);
+    uint32_t r, q = mr_udiv32_q20_by(&v, n, &r);
+    if (q == n / d && r == n % d)
+        return 0;
+    fprintf(stderr, "mr_udiv32_q20_by(%u, %u) = %u rem %u\n", n, d, q, r);
+    return 1;
+}
+
+static int check_floor32(int32_t x, uint32_t d)
+{
+    mr_divisor v = mr_divisor_of(d);
+    uint32_t r;
+    int32_t q = mr_floor_div32_by(&v, x, d, &r);
+    int64_t qe = (int64_t)x / d, re = (int64_t)x % d;
+    if (re < 0) {
+        re += d;
+        qe--;
+    }
+    if (q == qe && r == re)
+        return 0;
+    fprintf(stderr, "mr_floor_div32_by(%d, %u) = %d rem %u\n", x, d, q, r);
+    return 1;
+}
+
+static void t_div32_q20(void)
+{
+    int bad = 0;
+    for (uint32_t d = 1; d <= 4096; d++) {
+        uint64_t lim = (uint64_t)d << 20; /* n < lim, n < 2^32 */
+        uint32_t nmax = lim > 0xFFFFFFFFull ? 0xFFFFFFFFu : (uint32_t)(lim - 1);
+        bad += check_q20(0, d) + check_q20(nmax, d) + check_q20(d - 1, d);
+        for (int i = 0; i < 200; i++) {
+            uint32_t k = rnd_below(1u << 20);
+            uint64_t m = (uint64_t)k * d;
+            if (m <= nmax) {
+                bad += check_q20((uint32_t)m, d);
+                if (m > 0)
+                    bad += check_q20((uint32_t)m - 1, d);
+            }
+            uint32_t n = (uint32_t)(rnd64() % ((uint64_t)nmax + 1));
+            bad += check_q20(n, d);
+            int32_t x = (int32_t)(n >> 1);
+            bad += check_floor32(x, d) + check_floor32(-x, d);
+        }
+    }
+    for (int k = 12; k < 31; k++) {
+        for (int i = 0; i < 100000; i++) {
+            uint32_t d = (1u << k) + rnd_below(1u << k);
+            uint64_t lim = (uint64_t)d << 20;
+            uint32_t nmax = lim > 0xFFFFFFFFull ? 0xFFFFFFFFu : (uint32_t)(lim - 1);
+            uint64_t w = rnd64() >> (rnd32() % 64);
+            uint32_t n = i == 0 ? nmax : (uint32_t)(w % ((uint64_t)nmax + 1));
+            bad += check_q20(n, d);
+            bad += check_q20(n / d * d, d);
+            int32_t x = (int32_t)(n >> 1);
+            bad += check_floor32(x, d) + check_floor32(-x, d);
+            if (i == 0 && d > 4096u)
+                bad += check_floor32(INT32_MIN, d) + check_floor32(INT32_MAX, d);
+        }
+    }
+    MR_CHECK(bad == 0);
+}
+
 int main(void)
 {
     MR_RUN(t_reciprocal);
@@ -170,5 +242,6 @@ int main(void)
     MR_RUN(t_udiv64_32);
     MR_RUN(t_invw);
     MR_RUN(t_sdiv64);
+    MR_RUN(t_div32_q20);
     return mr_test_end("test_softdiv");
 }
