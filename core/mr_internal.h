@@ -187,6 +187,34 @@ static inline int64_t mr_smul64_fit(int64_t a, int64_t b)
 #endif
 #endif
 
+/* MR_ASM_T1: a few hot loops in Thumb-1 assembly (Armv6-M: Cortex-M0/M0+,
+ * where GCC's code for them keeps values on the stack or moves them
+ * through high registers): the depth-tested smooth RGB565 pixel loop,
+ * the two quotient digits of a perspective colour, the three colours of
+ * a perspective segment end (mr_persp_rgb_t1, mr_softdiv.c) and the word
+ * fill of the clear; the C code elsewhere (also under -O0 and -Os, where GCC
+ * cannot always meet the register constraints), or with -DMR_ASM_T1=0.
+ * Each makes the C code's stores / values exactly. */
+#ifndef MR_ASM_T1
+#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && defined(__OPTIMIZE__) && \
+    !defined(__OPTIMIZE_SIZE__)
+#define MR_ASM_T1 1
+#else
+#define MR_ASM_T1 0
+#endif
+#endif
+#if MR_ASM_T1
+/* GCC reads Thumb-1 inline assembly in divided syntax unless told
+ * otherwise (-masm-syntax-unified); the loops are in unified syntax */
+#ifdef __ARM_ASM_SYNTAX_UNIFIED__
+#define MR_T1_UNIFIED ""
+#define MR_T1_DIVIDED ""
+#else
+#define MR_T1_UNIFIED ".syntax unified\n\t"
+#define MR_T1_DIVIDED "\n\t.syntax divided"
+#endif
+#endif
+
 /* MR_HW_DIV32 (mr_config.h): 64-bit divisions on the 32-bit hardware
  * divide (mr_div32.c and the inline digit steps below, checked against
  * the C operators by tests/test_div.c on the host); MR_SOFT_DIV has
@@ -274,6 +302,14 @@ static inline mr_divisor mr_divisor_of(uint32_t d) /* 1 <= d < 2^31 */
     v.s = s;
     return v;
 }
+
+#if MR_SOFT_DIV && MR_ASM_T1
+/* c[k] = the perspective colour of channel k of a segment end from its
+ * c*q plane value cqk and q (1 <= q < 2^31): mr_raster.c's persp_col of
+ * each with q prepared once by mr_divisor_of; Thumb-1 assembly
+ * (mr_softdiv.c) with the divisor in registers for the three channels. */
+void mr_persp_rgb_t1(int32_t c[3], int32_t q, uint32_t cq0, uint32_t cq1, uint32_t cq2);
+#endif
 
 /* floor((r 2^b + lo) / dn), 1 <= b <= 12, lo < 2^b, r < dn; r becomes the
  * remainder (< dn). See mr_divisor. */

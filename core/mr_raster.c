@@ -148,32 +148,8 @@ void mr_raster_put(const mr_rband *rb, int x, int y, uint8_t r, uint8_t g, uint8
 typedef uintptr_t __attribute__((may_alias)) mr_word;
 #define MR_WORD_BYTES ((uint32_t)sizeof(mr_word))
 
-/* MR_ASM_T1: a few hot loops in Thumb-1 assembly (Armv6-M: Cortex-M0/M0+,
- * where GCC's code for them keeps values on the stack or moves them
- * through high registers): the depth-tested smooth RGB565 pixel loop,
- * the two quotient digits of a perspective colour and the word fill of
- * the clear; the C code elsewhere (also under -O0 and -Os, where GCC
- * cannot always meet the register constraints), or with -DMR_ASM_T1=0.
- * Each makes the C code's stores / values exactly. */
-#ifndef MR_ASM_T1
-#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && defined(__OPTIMIZE__) && \
-    !defined(__OPTIMIZE_SIZE__)
-#define MR_ASM_T1 1
-#else
-#define MR_ASM_T1 0
-#endif
-#endif
-#if MR_ASM_T1
-/* GCC reads Thumb-1 inline assembly in divided syntax unless told
- * otherwise (-masm-syntax-unified); the loops are in unified syntax */
-#ifdef __ARM_ASM_SYNTAX_UNIFIED__
-#define MR_T1_UNIFIED ""
-#define MR_T1_DIVIDED ""
-#else
-#define MR_T1_UNIFIED ".syntax unified\n\t"
-#define MR_T1_DIVIDED "\n\t.syntax divided"
-#endif
-#endif
+/* MR_ASM_T1 and the syntax switches MR_T1_UNIFIED / MR_T1_DIVIDED:
+ * mr_internal.h */
 
 /* Stores w into the words d[0 .. words). */
 #ifdef __OPTIMIZE_SIZE__
@@ -1099,7 +1075,12 @@ static inline int32_t persp_col(int32_t cq, int32_t q, const mr_divisor *v)
  * divide, or without a 64-bit one (MR_HW_DIV32), one out-of-line call
  * (persp_rgb) that prepares q once for the three quotients and keeps the
  * row loop's registers free; elsewhere three inlined divisions. */
-#if MR_SOFT_DIV || MR_HW_DIV32
+#if MR_SOFT_DIV && MR_ASM_T1
+/* Armv6-M: the same three colours by mr_persp_rgb_t1 (Thumb-1 assembly,
+ * mr_softdiv.c: q's divisor in registers for the three channels, no high
+ * register saves) */
+#define persp_rgb mr_persp_rgb_t1
+#elif MR_SOFT_DIV || MR_HW_DIV32
 static __attribute__((noinline)) void persp_rgb(int32_t c[3], int32_t q, uint32_t cq0,
                                                 uint32_t cq1, uint32_t cq2)
 {
@@ -1123,6 +1104,8 @@ static __attribute__((noinline)) void persp_rgb(int32_t c[3], int32_t q, uint32_
     c[1] = persp_col((int32_t)cq1, q, &v);
     c[2] = persp_col((int32_t)cq2, q, &v);
 }
+#endif
+#if MR_SOFT_DIV || MR_HW_DIV32
 #define PERSP_RGB(c0, c1, c2, q, cq0, cq1, cq2)                               \
     do {                                                                      \
         int32_t c_[3];                                                        \
@@ -1150,7 +1133,8 @@ static const uint32_t mr_rcp16[16] = {0,     0,     524288, 349526, 262144, 2097
  * a < 2^12 n (remainder < n, times 2^12, plus 12 bits) the error term
  * a e / 2^20 < n (n - 1) 2^12 / 2^20 < 1 leaves the floor exact, and
  * a M <= (2^12 n - 1)(2^20 + n - 1) / n < 2^32 + 2^12 (n - 1) - 2^20 / n
- * + 1 < 2^32 (n (n - 1) <= 210). Checked exhaustively for |v| < 2^24. */
+ * + 1 < 2^32 (n (n - 1) <= 210). Checked exhaustively for |v| < 2^24
+ * (equal to v / n for all 2^25 - 1 values and n = 1..15). */
 static inline int32_t sdiv_small(int32_t v, int32_t n)
 {
     if (n == 1)
@@ -1158,7 +1142,9 @@ static inline int32_t sdiv_small(int32_t v, int32_t n)
     uint32_t u = v < 0 ? 0u - (uint32_t)v : (uint32_t)v;
     uint32_t un = (uint32_t)n, M = mr_rcp16[un];
     uint32_t qh = ((u >> 12) * M) >> 20;
-    uint32_t a = ((u >> 12) - qh * un) << 12 | (u & 0xFFFu);
+    /* the second partial dividend ((u >> 12) - qh n) 2^12 + (u & 0xFFF),
+     * by one subtraction (u = (u >> 12) 2^12 + (u & 0xFFF)) */
+    uint32_t a = u - ((qh * un) << 12);
     uint32_t q = (qh << 12) | ((a * M) >> 20);
     return v < 0 ? -(int32_t)q : (int32_t)q;
 }

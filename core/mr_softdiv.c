@@ -1,7 +1,8 @@
 /*
  * mr_softdiv.c - the division routines of targets without a hardware
  * divide (MR_SOFT_DIV, mr_internal.h: Armv6-M): the reciprocal table of
- * mr_divisor_of and mr_udiv64_32. Empty elsewhere; tests/test_softdiv.c
+ * mr_divisor_of, mr_udiv64_32 and, in Thumb-1 assembly (MR_ASM_T1), the
+ * perspective colours mr_persp_rgb_t1. Empty elsewhere; tests/test_softdiv.c
  * includes it with MR_SOFT_DIV forced on to check it on the host.
  */
 #include "mr_internal.h"
@@ -56,4 +57,157 @@ uint32_t mr_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
     *rem = h;
     return l;
 }
+#endif
+
+#if MR_SOFT_DIV && MR_ASM_T1
+/* mr_persp_rgb_t1 (mr_internal.h), AAPCS: r0 = c, r1 = q, r2 = cq0,
+ * r3 = cq1, [sp] = cq2. The same integers as persp_rgb's C code
+ * (mr_raster.c), step by step:
+ *   q prepared as mr_divisor_of(q): dn = q 2^s in [2^30, 2^31) (r4), s
+ *   (r5), R (r6); the common q in [2^29, 2^30) by one shift (as the C
+ *   code), the others by mr_divisor_of's five steps; R = x + ((x (e >>
+ *   8)) >> 23) with x = mr_rcp_tab[(dn >> 22) & 255] (dn >> 22 is in
+ *   [256, 512): the table address less 512 bytes, indexed by 2 (dn >> 22)),
+ *   D = (dn >> 15) + 1, e = 2^31 - D x in [0, 2^24): -(D x) mod 2^32 =
+ *   2^31 + e, so e >> 8 = ((-(D x)) << 1) >> 9;
+ *   per channel (persp_col): m = |cq| (negs; cq = -2^31 gives m = 2^31),
+ *   m >= q clamps (0 for cq < 0, else 2^24 - 1), otherwise d = frac24's
+ *   two 12-bit digits of m 2^s by dn (mr_div_digit: est = ((r >> 15) R)
+ *   >> 19, r = (r << 12) - est dn in [0, 2 dn), one compare-subtract;
+ *   the second digit's correction is the carry of r >= dn added with
+ *   the digit to the first digit's d1 2^12: est + carry is the exact
+ *   digit, below 2^12, so the sum is d1 2^12 | digit),
+ *   then cq >= 0: d + 2^15, 2^24 - 1 when bit 24 is set; cq < 0: 2^15 - d,
+ *   0 when that borrows (d > 2^15).
+ * q stays in ip (cmp with a high register), 2^15 in lr (pushed, popped
+ * into pc), cq1 in the pushed r3 slot; r0-r7, ip and lr are the only
+ * registers used (r1-r3 and ip are caller-saved, r4-r7 restored).
+ * Checked against the 64-bit C expression on the Cortex-M0 (3.1 M calls:
+ * every dn >> 15 at every shift, every q < 2^20, edge and random cq) by
+ * make t1-persp-check (tests/targets/persp_t1.c). */
+#define MR_PT1_DIGITS(k)                                                       \
+    "lsls  r2, r2, r5\n\t"                                                     \
+    "lsrs  r7, r2, #15\n\t"                                                    \
+    "muls  r7, r6, r7\n\t"                                                     \
+    "lsrs  r7, r7, #19\n\t"                                                    \
+    "mov   r1, r7\n\t"                                                         \
+    "muls  r1, r4, r1\n\t"                                                     \
+    "lsls  r2, r2, #12\n\t"                                                    \
+    "subs  r2, r2, r1\n\t"                                                     \
+    "cmp   r2, r4\n\t"                                                         \
+    "blo   .Lpt1_d1_" k "\n\t"                                                 \
+    "subs  r2, r2, r4\n\t"                                                     \
+    "adds  r7, r7, #1\n"                                                       \
+    ".Lpt1_d1_" k ":\n\t"                                                      \
+    "lsls  r3, r7, #12\n\t"                                                    \
+    "lsrs  r7, r2, #15\n\t"                                                    \
+    "muls  r7, r6, r7\n\t"                                                     \
+    "lsrs  r7, r7, #19\n\t"                                                    \
+    "mov   r1, r7\n\t"                                                         \
+    "muls  r1, r4, r1\n\t"                                                     \
+    "lsls  r2, r2, #12\n\t"                                                    \
+    "subs  r2, r2, r1\n\t"                                                     \
+    "cmp   r2, r4\n\t"                                                         \
+    "adcs  r3, r3, r7\n\t"
+/* channel k: cq in r2, the colour stored to c[k] (offset off); lr =
+ * 2^15. 0 <= cq < q is one unsigned compare (q < 2^31: a negative cq is
+ * at least 2^31 as unsigned); otherwise cq >= 0 clamps to 2^24 - 1 and a
+ * negative cq takes m = -cq. */
+#define MR_PT1_CHANNEL(k, off)                                                 \
+    "cmp   r2, ip\n\t"                                                         \
+    "bhs   .Lpt1_ns_" k "\n\t" MR_PT1_DIGITS(k "p")                            \
+    "add   r3, r3, lr\n\t"                                                     \
+    "lsrs  r1, r3, #24\n\t"                                                    \
+    "beq   .Lpt1_st_" k "\n"                                                   \
+    ".Lpt1_sat_" k ":\n\t"                                                     \
+    "ldr   r3, =0xFFFFFF\n\t"                                                  \
+    "b     .Lpt1_st_" k "\n"                                                   \
+    ".Lpt1_ns_" k ":\n\t"                                                      \
+    "cmp   r2, #0\n\t"                                                         \
+    "bge   .Lpt1_sat_" k "\n\t"                                                \
+    "negs  r2, r2\n\t"                                                         \
+    "cmp   r2, ip\n\t"                                                         \
+    "bhs   .Lpt1_zero_" k "\n\t" MR_PT1_DIGITS(k "n")                          \
+    "mov   r1, lr\n\t"                                                         \
+    "subs  r3, r1, r3\n\t"                                                     \
+    "bhs   .Lpt1_st_" k "\n"                                                   \
+    ".Lpt1_zero_" k ":\n\t"                                                    \
+    "movs  r3, #0\n"                                                           \
+    ".Lpt1_st_" k ":\n\t"                                                      \
+    "str   r3, [r0, #" off "]\n\t"
+__asm__(".pushsection .text.mr_persp_rgb_t1,\"ax\",%progbits\n\t"
+        ".syntax unified\n\t"
+        ".thumb\n\t"
+        ".balign 4\n\t"
+        ".global mr_persp_rgb_t1\n\t"
+        ".hidden mr_persp_rgb_t1\n\t"
+        ".type mr_persp_rgb_t1, %function\n\t"
+        ".thumb_func\n"
+        "mr_persp_rgb_t1:\n\t"
+        "push  {r3, r4, r5, r6, r7, lr}\n\t" /* cq1 at [sp], cq2 at [sp, #24] */
+        "mov   ip, r1\n\t"
+        "movs  r7, #128\n\t"
+        "lsls  r7, r7, #8\n\t"
+        "mov   lr, r7\n\t" /* 2^15 (lr is restored into pc) */
+        /* q in [2^29, 2^30): dn = 2 q, s = 1 */
+        "lsls  r4, r1, #1\n\t"
+        "movs  r5, #1\n\t"
+        "lsrs  r7, r1, #29\n\t"
+        "cmp   r7, #1\n\t"
+        "beq   .Lpt1_rcp\n\t"
+        /* the other q: mr_divisor_of's steps (q >= 2^30: none) */
+        "movs  r4, r1\n\t"
+        "movs  r5, #0\n\t"
+        "lsrs  r7, r4, #30\n\t"
+        "bne   .Lpt1_rcp\n\t"
+        "lsrs  r7, r4, #15\n\t"
+        "bne   .Lpt1_n8\n\t"
+        "lsls  r4, r4, #16\n\t"
+        "adds  r5, r5, #16\n"
+        ".Lpt1_n8:\n\t"
+        "lsrs  r7, r4, #23\n\t"
+        "bne   .Lpt1_n4\n\t"
+        "lsls  r4, r4, #8\n\t"
+        "adds  r5, r5, #8\n"
+        ".Lpt1_n4:\n\t"
+        "lsrs  r7, r4, #27\n\t"
+        "bne   .Lpt1_n2\n\t"
+        "lsls  r4, r4, #4\n\t"
+        "adds  r5, r5, #4\n"
+        ".Lpt1_n2:\n\t"
+        "lsrs  r7, r4, #29\n\t"
+        "bne   .Lpt1_n1\n\t"
+        "lsls  r4, r4, #2\n\t"
+        "adds  r5, r5, #2\n"
+        ".Lpt1_n1:\n\t"
+        "lsrs  r7, r4, #30\n\t"
+        "bne   .Lpt1_rcp\n\t"
+        "lsls  r4, r4, #1\n\t"
+        "adds  r5, r5, #1\n"
+        ".Lpt1_rcp:\n\t"
+        "lsrs  r7, r4, #22\n\t"
+        "lsls  r7, r7, #1\n\t"
+        "ldr   r6, =mr_rcp_tab - 512\n\t"
+        "ldrh  r6, [r6, r7]\n\t" /* x */
+        "lsrs  r7, r4, #15\n\t"
+        "adds  r7, r7, #1\n\t" /* D */
+        "muls  r7, r6, r7\n\t" /* D x <= 2^31 */
+        "negs  r1, r7\n\t"
+        "lsls  r1, r1, #1\n\t"
+        "lsrs  r1, r1, #9\n\t" /* e >> 8 */
+        "muls  r1, r6, r1\n\t"
+        "lsrs  r1, r1, #23\n\t"
+        "adds  r6, r6, r1\n\t" /* R */
+        MR_PT1_CHANNEL("0", "0")
+        "ldr   r2, [sp]\n\t"
+        MR_PT1_CHANNEL("1", "4")
+        "ldr   r2, [sp, #24]\n\t"
+        MR_PT1_CHANNEL("2", "8")
+        "pop   {r3, r4, r5, r6, r7, pc}\n"
+        ".ltorg\n\t"
+        ".size mr_persp_rgb_t1, . - mr_persp_rgb_t1\n\t"
+#ifndef __ARM_ASM_SYNTAX_UNIFIED__
+        ".syntax divided\n\t"
+#endif
+        ".popsection");
 #endif

@@ -295,6 +295,15 @@ bench-profile: $(MRCOUNT) $(XLIB_DIR)/$(PROF_TARGET)/tt-bench.elf
 		sh tests/targets/mrprof.sh $(MRCOUNT) '$($(PROF_TARGET)_RUN)' \
 		$(XLIB_DIR)/$(PROF_TARGET)/tt-bench.elf $(PROF_CASE) $(PROF_MODE)
 
+# make t1-persp-check: mr_persp_rgb_t1 (the Thumb-1 perspective colours,
+# core/mr_softdiv.c) against the 64-bit C expression on the Cortex-M0,
+# 3.1 M calls (tests/targets/persp_t1.c; about 15 s)
+.PHONY: t1-persp-check
+t1-persp-check: $(call xlib,m0)
+	$(Q)$(m0_XC)gcc $(TT_CFLAGS) $(m0_HARCH) tests/targets/persp_t1.c $(m0_RT) $(m0_LD) \
+		$(call xlib,m0) $(m0_LIBS) -o $(XLIB_DIR)/m0/persp_t1.elf
+	$(Q)$(m0_RUN) $(XLIB_DIR)/m0/persp_t1.elf
+
 # ---------------- size ----------------
 $(XLIB_DIR)/%/sizes.o: tests/targets/tt_sizes.c $(wildcard core/*.h) port/mr_port.h
 	@mkdir -p $(@D)
