@@ -984,51 +984,13 @@ static inline int32_t clamp_colour16(int64_t v)
 #if MR_SOFT_DIV
 /* floor(m 2^24 / q) for m < q, dn = q 2^s: the same quotient of m 2^s by
  * dn in two 12-bit digits (mr_div_digit; the first partial remainder
- * m 2^s < dn) */
+ * m 2^s < dn). With MR_ASM_T1 mr_persp_rgb_t1 (mr_softdiv.c) does this in
+ * assembly and this C form is unused. */
 static inline uint32_t frac24(uint32_t m, const mr_divisor *v)
 {
-#if MR_ASM_T1
-    /* the two mr_div_digit steps in Thumb-1 (GCC's code for them moves
-     * values through high registers): per digit est = ((r >> 15) R) >> 19,
-     * x = (r << 12) - est dn (mod 2^32, in [0, 2 dn)), one unsigned
-     * compare-subtract; the second digit's remainder is not needed */
-    uint32_t r = m, d, e, x;
-    __asm__(MR_T1_UNIFIED
-            "lsls  %[r], %[r], %[s]\n\t"
-            "lsrs  %[e], %[r], #15\n\t"
-            "muls  %[e], %[R], %[e]\n\t"
-            "lsrs  %[e], %[e], #19\n\t"
-            "mov   %[x], %[e]\n\t"
-            "muls  %[x], %[dn], %[x]\n\t"
-            "lsls  %[r], %[r], #12\n\t"
-            "subs  %[r], %[r], %[x]\n\t"
-            "cmp   %[r], %[dn]\n\t"
-            "blo   1f\n\t"
-            "subs  %[r], %[r], %[dn]\n\t"
-            "adds  %[e], %[e], #1\n"
-            "1:\n\t"
-            "lsls  %[d], %[e], #12\n\t"
-            "lsrs  %[e], %[r], #15\n\t"
-            "muls  %[e], %[R], %[e]\n\t"
-            "lsrs  %[e], %[e], #19\n\t"
-            "mov   %[x], %[e]\n\t"
-            "muls  %[x], %[dn], %[x]\n\t"
-            "lsls  %[r], %[r], #12\n\t"
-            "subs  %[r], %[r], %[x]\n\t"
-            "cmp   %[r], %[dn]\n\t"
-            "blo   2f\n\t"
-            "adds  %[e], %[e], #1\n"
-            "2:\n\t"
-            "orrs  %[d], %[d], %[e]" MR_T1_DIVIDED
-            : [r] "+&l"(r), [d] "=&l"(d), [e] "=&l"(e), [x] "=&l"(x)
-            : [s] "l"(v->s), [R] "l"(v->R), [dn] "l"(v->dn)
-            : "cc");
-    return d;
-#else
     uint32_t r = m << v->s;
     uint32_t d = mr_div_digit(v, &r, 0, 12) << 12;
     return d | mr_div_digit(v, &r, 0, 12);
-#endif
 }
 #elif MR_HW_DIV32
 /* floor(m 2^24 / q) for m < q: mr_frac24 with q's dn, s and R =
