@@ -596,12 +596,26 @@ static void live_merge(uint16_t *L, unsigned ln, const uint16_t *b, unsigned bn)
             L[ln + j] = b[j];
         return;
     }
-    unsigned i = ln, j = bn, k = ln + bn;
-    while (j > 0) {
-        if (i > 0 && L[i - 1u] > b[j - 1u])
-            L[--k] = L[--i];
-        else
-            L[--k] = b[--j];
+    /* b[j] from the last: with L[0 .. i) not moved yet, the entries
+     * above b[j] move up by j + 1 (past the places of b[0 .. j]) and
+     * b[j] goes to i + j (i entries of L and j of b below it; ids are
+     * distinct). When L[0] < b[j] (the usual case) the walk down needs no
+     * bound check: it stops at L[0] at the latest. */
+    unsigned i = ln;
+    for (unsigned j = bn; j-- > 0;) {
+        const uint16_t x = b[j];
+        if (i > 0 && L[0] < x) {
+            while (L[i - 1u] > x) {
+                L[i + j] = L[i - 1u];
+                i--;
+            }
+        } else {
+            while (i > 0 && L[i - 1u] > x) {
+                L[i + j] = L[i - 1u];
+                i--;
+            }
+        }
+        L[i + j] = x;
     }
 }
 
@@ -848,7 +862,9 @@ const mr_band *mr_next_band(mr_ctx *ctx)
     mr_rband rb;
     rb.color = (uint8_t *)ot->color[buf];
     rb.depth = ot->depth;
-    rb.pitch = MR_FMT_ROW_BYTES(ot->format, ot->width_px);
+    /* MR_FMT_ROW_BYTES, the 2-byte formats (RGB565, RGB565_BE) first */
+    rb.pitch = ot->format <= MR_FMT_RGB565_BE ? 2u * (uint32_t)ot->width_px
+                                              : MR_FMT_ROW_BYTES(ot->format, ot->width_px);
     rb.width = ot->width_px;
     rb.y0 = (int16_t)y0;
     rb.format = ot->format;
@@ -873,7 +889,9 @@ const mr_band *mr_next_band(mr_ctx *ctx)
     b->reserved = 0;
     b->pixels = rb.color;
     ctx->band_y = (int16_t)y1;
-    ctx->cur_buf = (uint8_t)((buf + 1u) % ot->color_count);
+    /* (buf + 1) % color_count without the division: buf < color_count
+     * (0 at the frame start, then this), color_count 1 or 2 (mr_init) */
+    ctx->cur_buf = (uint8_t)(buf + 1u < ot->color_count ? buf + 1u : 0u);
     ctx->stats.bands++;
     return b;
 }

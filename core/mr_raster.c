@@ -353,7 +353,41 @@ static void fill_pattern(uint8_t *p, uint32_t bytes, const uint8_t *pat, uint32_
     }
 }
 
+/* MR_CLEAR_SPLIT (64-bit hosts): mr_raster_clear is the RGB565 word path
+ * with a depth buffer alone, without a stack frame, and tail-calls
+ * clear_other for every other case (a 1-row band's clear: ~195 -> ~163
+ * x86 instructions, 80 of them its stores); elsewhere one function as
+ * before. */
+#if MR_LANES64 && (MR_CFG_FORMATS & MR_FMTBIT_RGB565) && !defined(__OPTIMIZE_SIZE__)
+#define MR_CLEAR_SPLIT 1
+static __attribute__((noinline)) void clear_other(const mr_rband *rb, const uint8_t rgb[3]);
+
 void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
+{
+    /* clear_other's word path with a depth buffer, the same conditions
+     * and stores: RGB565 over whole, aligned words of contiguous rows,
+     * colour and depth in one loop */
+    if (rb->row_hi > rb->row_lo && rb->format == MR_FMT_RGB565 && rb->depth != NULL) {
+        const uint32_t w = rb->width, off = (uint32_t)(rb->row_lo - rb->y0);
+        const uint32_t bytes = (uint32_t)(rb->row_hi - rb->row_lo) * rb->pitch;
+        uint8_t *const row0 = rb->color + off * rb->pitch;
+        mr_z16_t *const z0 = rb->depth + off * w;
+        if (rb->pitch == 2u * w && bytes % MR_WORD_BYTES == 0 &&
+            (((uintptr_t)row0 | (uintptr_t)z0) % MR_WORD_BYTES) == 0) {
+            uint32_t v = ((rgb[0] & 0xF8u) << 8) | ((rgb[1] & 0xFCu) << 3) | (rgb[2] >> 3);
+            fill_words2((mr_word *)(void *)row0, (mr_word *)(void *)z0, bytes / MR_WORD_BYTES,
+                        (mr_word)v * (~(mr_word)0 / 0xFFFFu), ~(mr_word)0);
+            return;
+        }
+    }
+    clear_other(rb, rgb);
+}
+
+static __attribute__((noinline)) void clear_other(const mr_rband *rb, const uint8_t rgb[3])
+#else
+#define MR_CLEAR_SPLIT 0
+void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
+#endif
 {
     int w = rb->width;
     if (rb->row_hi <= rb->row_lo)
@@ -1178,7 +1212,8 @@ typedef struct tri_st {
  * dc (qmax - qmin) < 2 qmin, dc the largest per-channel vertex spread.
  * An exponent step of 2 or more (qmin < qmax / 2) is left to the
  * perspective path without the test (conservative: that path is exact). */
-static int persp_flat_enough(const mr_bvert *a, const mr_bvert *b, const mr_bvert *c)
+static MR_SETUP_INLINE int persp_flat_enough_t(const mr_bvert *a, const mr_bvert *b,
+                                               const mr_bvert *c)
 {
     int emax = a->invw_e;
     if (b->invw_e > emax) emax = b->invw_e;
@@ -1206,6 +1241,23 @@ static int persp_flat_enough(const mr_bvert *a, const mr_bvert *b, const mr_bver
     /* dc <= 255, qmax - qmin < 2^16: the product fits 32 bits */
     return dc * (qmax - qmin) < 2u * qmin;
 }
+
+/* tri_setup_visit's (inlined there, its one caller, as before) */
+static int persp_flat_enough(const mr_bvert *a, const mr_bvert *b, const mr_bvert *c)
+{
+    return persp_flat_enough_t(a, b, c);
+}
+
+#if MR_LANES64
+/* the walk's copy of the setup (walk_miss_one) calls it out of line
+ * (measured: inline there, tri_setup_visit's code changes, +195 x86
+ * instructions per full frame) */
+static __attribute__((noinline)) int persp_flat_enough_ol(const mr_bvert *a, const mr_bvert *b,
+                                                        const mr_bvert *c)
+{
+    return persp_flat_enough_t(a, b, c);
+}
+#endif
 
 /* A side of two edges (its lower or its upper bounds: the top one
  * tp -> tq, the bottom one bp -> bq, of which a horizontal one is no
@@ -1241,8 +1293,9 @@ static MR_SETUP_INLINE int16_t side_init(edda *e, const mr_bvert *tp, const mr_b
 }
 
 /* Sets t up at the first row >= rb->row_lo; 0 when nothing is drawn. */
-static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bvert *a,
-                                     const mr_bvert *b, const mr_bvert *c)
+/* ol: the walk's copy (walk_miss_one: persp_flat_enough_ol) */
+static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_bvert *a,
+                                       const mr_bvert *b, const mr_bvert *c, const int ol)
 {
     const mr_bvert *prov = c;
     /* the vertices sorted by y: top T, middle M, bottom B; odd: (T, M, B)
@@ -1347,7 +1400,12 @@ static MR_SETUP_INLINE int tri_setup(tri_st *t, const mr_rband *rb, const mr_bve
     int persp = smooth && (fl & MR_RF_PERSP) &&
                 !(a->invw_m == b->invw_m && a->invw_m == c->invw_m &&
                   a->invw_e == b->invw_e && a->invw_e == c->invw_e);
+#if MR_LANES64
+    if (persp && (ol ? persp_flat_enough_ol(a, b, c) : persp_flat_enough(a, b, c)))
+#else
+    (void)ol;
     if (persp && persp_flat_enough(a, b, c))
+#endif
         persp = 0; /* affine: |perspective - affine| < 1/2 LSB (header) */
     t->fidx = (uint8_t)((ztest ? 2 : 0) + (smooth ? 1 : 0));
     if (mr_spans[rb->format][t->fidx] == 0)
@@ -2142,7 +2200,7 @@ static __attribute__((noinline)) void tri_setup_visit(const mr_rband *rb, tri_st
                                                       const mr_bvert *b, const mr_bvert *c)
 {
     t->tag = 0;
-    if (!tri_setup(t, rb, a, b, c))
+    if (!tri_setup_t(t, rb, a, b, c, 0))
         return;
     t->tag = tag;
     tri_visit_cached(t, rb);
@@ -2184,8 +2242,32 @@ void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
  * a state record sets the flags, a triangle is set up and visited (as
  * mr_raster_tri_cached's miss), a line, a point or a Phong triangle
  * drawn (as mr_frame.c's draw_prim). Out of line: a few per band. */
-static __attribute__((noinline)) int walk_miss(mr_rband *rb, tri_st *t, const mr_walk *w,
-                                               uint32_t id)
+#if MR_ROWS_ONE && MR_LANES64
+/* the lane steps of the walk's hits (row1_t) of an entry set up by the
+ * walk: every cached entry of a pass with the walk was set up there (the
+ * walk draws all of its triangles) */
+static inline void walk_lanes(tri_st *t)
+{
+    uint64_t rg = lanes(t->gxc[0], t->gxc[1]), bs = dbs_of(t->gxc[2]);
+    t->lrg[0] = (uint32_t)rg;
+    t->lrg[1] = (uint32_t)(rg >> 32);
+    t->lbs[0] = (uint32_t)bs;
+    t->lbs[1] = (uint32_t)(bs >> 32);
+}
+#endif
+
+/* walk_miss (one_row = 0) and walk_one's miss (one_row = 1; 64-bit
+ * hosts): as walk_miss, but a triangle that tri_setup sets up is not
+ * visited here: 2 is returned with t set up at the band's row (tri_setup
+ * starts at row_lo, the band's only row), tagged and its lane steps
+ * made, and walk_one draws the row as a hit's: the same integers as
+ * tri_setup_visit's visit (tri_visit_cached there draws the one row by
+ * the same row1_t; an entry that ends in the band is freed as a hit's
+ * is, and leaves the list now instead of in the next band: no later
+ * band touches it). */
+static inline __attribute__((always_inline)) int walk_miss_t(mr_rband *rb, tri_st *t,
+                                                            const mr_walk *w, uint32_t id,
+                                                            const int one_row)
 {
     if (w->rows[2u * id + 1u] < w->blo)
         return 0; /* finished: no later band of the pass touches it */
@@ -2201,19 +2283,24 @@ static __attribute__((noinline)) int walk_miss(mr_rband *rb, tri_st *t, const mr
             return 1;
         }
 #endif
+#if MR_ROWS_ONE && MR_LANES64
+        if (one_row) { /* tri_setup_visit without its visit */
+            t->tag = 0;
+            if (!tri_setup_t(t, rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2],
+                             1))
+                return 1;
+            t->tag = id + 1u;
+            walk_lanes(t);
+            return 2;
+        }
+#else
+        (void)one_row;
+#endif
         tri_setup_visit(rb, t, id + 1u, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1],
                         bv + p->v[2]);
 #if MR_ROWS_ONE && MR_LANES64
-        /* the lane steps of the walk's hits (row1_t): every cached entry
-         * of a pass with the walk was set up here (the walk draws all of
-         * its triangles) */
-        if (t->tag != 0) {
-            uint64_t rg = lanes(t->gxc[0], t->gxc[1]), bs = dbs_of(t->gxc[2]);
-            t->lrg[0] = (uint32_t)rg;
-            t->lrg[1] = (uint32_t)(rg >> 32);
-            t->lbs[0] = (uint32_t)bs;
-            t->lbs[1] = (uint32_t)(bs >> 32);
-        }
+        if (t->tag != 0)
+            walk_lanes(t);
 #endif
     } else if (kind == MR_BK_STATE) {
         rb->flags = (uint32_t)p->v[1] | ((uint32_t)p->v[2] << 16);
@@ -2224,6 +2311,20 @@ static __attribute__((noinline)) int walk_miss(mr_rband *rb, tri_st *t, const mr
     }
     return 1;
 }
+
+static __attribute__((noinline)) int walk_miss(mr_rband *rb, tri_st *t, const mr_walk *w,
+                                               uint32_t id)
+{
+    return walk_miss_t(rb, t, w, id, 0);
+}
+
+#if MR_ROWS_ONE && MR_LANES64
+static __attribute__((noinline)) int walk_miss_one(mr_rband *rb, tri_st *t, const mr_walk *w,
+                                                   uint32_t id)
+{
+    return walk_miss_t(rb, t, w, id, 1);
+}
+#endif
 
 /* A hit needs only the tag: in mr_raster_walk a tagged entry was set up
  * in this pass (mr_raster_tcache_reset per pass) with the flags of its
@@ -2251,9 +2352,28 @@ static __attribute__((noinline)) void walk_one(mr_rband *rb, mr_tcache *tc, mr_w
         const uint32_t id = *pq;
         tri_st *const t = mem + (id & mask);
         if (t->tag != id + 1u) {
+#if MR_LANES64
+            /* a state record here (one per band and state change): as
+             * walk_miss, which finds it never finished (row bytes 0 and
+             * 255, index_groups) and sets the flags */
+            const mr_bprim *const sp =
+                (const mr_bprim *)(const void *)(w->bend - (id + 1u) * MR_BIN_PRIM_BYTES);
+            if ((unsigned)(sp->v[0] >> MR_BK_SHIFT) == MR_BK_STATE) {
+                rb->flags = (uint32_t)sp->v[1] | ((uint32_t)sp->v[2] << 16);
+                *pk++ = (uint16_t)id;
+                continue;
+            }
+            const int m = walk_miss_one(rb, t, w, id);
+            if (m != 2) { /* else set up at row y: drawn below */
+                if (m)
+                    *pk++ = (uint16_t)id;
+                continue;
+            }
+#else
             if (walk_miss(rb, t, w, id))
                 *pk++ = (uint16_t)id;
             continue;
+#endif
         }
         MR_ASSERT(t->next_row == y && t->rflags == rb->flags);
         if (t->row1 == y)
@@ -2261,7 +2381,7 @@ static __attribute__((noinline)) void walk_one(mr_rband *rb, mr_tcache *tc, mr_w
         else
             *pk++ = (uint16_t)id;
 #if MR_LANES64
-        switch (t->mode) {
+        switch (t->mode & 7u) { /* 8 values: a table jump without a range check */
         case 7: row1_t(t, rb, &b, 1, 1, 1); break;
         case 5: row1_t(t, rb, &b, 0, 1, 1); break;
         case 3: row1_t(t, rb, &b, 1, 1, 0); break;
@@ -2278,9 +2398,19 @@ static __attribute__((noinline)) void walk_one(mr_rband *rb, mr_tcache *tc, mr_w
 }
 #endif
 
+/* mr_raster_walk of the other bands. On 64-bit hosts out of line:
+ * mr_raster_walk is then only the dispatch, without a stack frame, and
+ * tail-calls walk_one or this (1-row bands: ~29 -> ~12 instructions per
+ * band, measured); elsewhere mr_raster_walk's own body as before. */
+#if MR_LANES64
+#define MR_WALK_SPLIT 1
+static __attribute__((noinline)) void walk_rows(mr_rband *rb, mr_tcache *tc, mr_walk *w)
+#else
+#define MR_WALK_SPLIT 0
 void mr_raster_walk(mr_rband *rb, mr_tcache *tc, mr_walk *w)
+#endif
 {
-#if MR_ROWS_ONE
+#if MR_ROWS_ONE && !MR_WALK_SPLIT
     if (rb->format == MR_FMT_RGB565 && rb->row_hi == rb->row_lo + 1) {
         walk_one(rb, tc, w);
         return;
@@ -2308,3 +2438,16 @@ void mr_raster_walk(mr_rband *rb, mr_tcache *tc, mr_walk *w)
     }
     w->kept = k;
 }
+
+#if MR_WALK_SPLIT
+void mr_raster_walk(mr_rband *rb, mr_tcache *tc, mr_walk *w)
+{
+#if MR_ROWS_ONE
+    if (rb->format == MR_FMT_RGB565 && rb->row_hi == rb->row_lo + 1) {
+        walk_one(rb, tc, w);
+        return;
+    }
+#endif
+    walk_rows(rb, tc, w);
+}
+#endif
