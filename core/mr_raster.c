@@ -1454,6 +1454,26 @@ static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_b
     return 1;
 }
 
+/* PERSP_END(u, n): in a row's perspective span, the colours e0, e1, e2
+ * at pixel lo + u (q0, c0s..c2s: the plane values at lo, gxq, gxc0..gxc2
+ * their x gradients; q clamped to >= 1) and, when n > 0, the steps dr,
+ * dg, db from the colours c0..c2 of the pixel n before it. Colours are in
+ * [0, 2^24): the differences and their quotients are exact in 32 bits.
+ * (A macro on the caller's locals, like PERSP_RGB.) */
+#define PERSP_END(u, n)                                                       \
+    do {                                                                      \
+        const uint32_t u_ = (u);                                              \
+        int32_t q_ = (int32_t)(q0 + gxq * u_);                                \
+        if (q_ < 1) q_ = 1;                                                   \
+        PERSP_RGB(e0, e1, e2, q_, c0s + gxc0 * u_, c1s + gxc1 * u_,           \
+                  c2s + gxc2 * u_);                                           \
+        if ((n) > 0) {                                                        \
+            dr = seg_div(e0 - c0, (n));                                       \
+            dg = seg_div(e1 - c1, (n));                                       \
+            db = seg_div(e2 - c2, (n));                                       \
+        }                                                                     \
+    } while (0)
+
 /* The earlier of two switch rows (-1: none). */
 static inline int next_switch(int a, int b)
 {
@@ -1711,17 +1731,9 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                 if (hi - lo < MR_PERSP_SEGMENT_PX) {
                     /* one segment (the loop below, unrolled) */
                     int32_t n = hi - lo;
-                    if (n > 0) {
-                        /* n < MR_PERSP_SEGMENT_PX */
-                        uint32_t un = (uint32_t)n;
-                        q = (int32_t)(q0 + gxq * un);
-                        if (q < 1) q = 1;
+                    if (n > 0) { /* n < MR_PERSP_SEGMENT_PX */
                         int32_t e0, e1, e2;
-                        PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * un, c1s + gxc1 * un,
-                                  c2s + gxc2 * un);
-                        dr = seg_div(e0 - c0, n);
-                        dg = seg_div(e1 - c1, n);
-                        db = seg_div(e2 - c2, n);
+                        PERSP_END((uint32_t)n, n);
                     }
                     row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y, z, gxz,
                              (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr,
@@ -1734,19 +1746,8 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                         if (last)
                             xe = hi;
                         int32_t n = xe - x;
-                        uint32_t ue = (uint32_t)(xe - lo);
-                        q = (int32_t)(q0 + gxq * ue);
-                        if (q < 1) q = 1;
                         int32_t e0, e1, e2;
-                        PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * ue, c1s + gxc1 * ue,
-                                  c2s + gxc2 * ue);
-                        /* colours are in [0, 2^24): the differences and their
-                         * quotients are exact in 32 bits */
-                        if (n > 0) {
-                            dr = seg_div(e0 - c0, n);
-                            dg = seg_div(e1 - c1, n);
-                            db = seg_div(e2 - c2, n);
-                        }
+                        PERSP_END((uint32_t)(xe - lo), n);
                         row_span(fmt, ztest, 1, fn, &s, crow, zrow, x, last ? xe : xe - 1, y,
                                  zs, gxz, (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,
                                  (uint32_t)dr, (uint32_t)dg, (uint32_t)db);
@@ -2033,14 +2034,8 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
     if (hi - lo < MR_PERSP_SEGMENT_PX) {
         int32_t n = hi - lo;
         if (n > 0) {
-            uint32_t un = (uint32_t)n;
-            q = (int32_t)(q0 + gxq * un);
-            if (q < 1) q = 1;
             int32_t e0, e1, e2;
-            PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * un, c1s + gxc1 * un, c2s + gxc2 * un);
-            dr = seg_div(e0 - c0, n);
-            dg = seg_div(e1 - c1, n);
-            db = seg_div(e2 - c2, n);
+            PERSP_END((uint32_t)n, n);
         }
 #if MR_LANES64
         row1_px(crow, zrow, lo, hi, z, gxz, ((uint64_t)(uint32_t)c0 << 32) | (uint32_t)c1,
@@ -2061,16 +2056,8 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
         if (last)
             xe = hi;
         int32_t n = xe - x;
-        uint32_t ue = (uint32_t)(xe - lo);
-        q = (int32_t)(q0 + gxq * ue);
-        if (q < 1) q = 1;
         int32_t e0, e1, e2;
-        PERSP_RGB(e0, e1, e2, q, c0s + gxc0 * ue, c1s + gxc1 * ue, c2s + gxc2 * ue);
-        if (n > 0) {
-            dr = seg_div(e0 - c0, n);
-            dg = seg_div(e1 - c1, n);
-            db = seg_div(e2 - c2, n);
-        }
+        PERSP_END((uint32_t)(xe - lo), n);
         span_px(MR_FMT_RGB565, ztest, 1, crow, zrow, x, last ? xe : xe - 1, zs, gxz,
                 (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr, (uint32_t)dg,
                 (uint32_t)db, 0, y);
