@@ -146,6 +146,11 @@ void mr_raster_put(const mr_rband *rb, int x, int y, uint8_t r, uint8_t g, uint8
 
 /* Machine words for the clears (byte-aliasing stores). */
 typedef uintptr_t __attribute__((may_alias)) mr_word;
+#if MR_LANES64
+/* two words, stored by one unaligned 16-byte store of the host */
+typedef mr_word __attribute__((vector_size(2 * sizeof(mr_word)), may_alias,
+                               aligned(sizeof(mr_word)))) mr_word2;
+#endif
 #define MR_WORD_BYTES ((uint32_t)sizeof(mr_word))
 
 /* MR_ASM_T1 and the syntax switches MR_T1_UNIFIED / MR_T1_DIVIDED:
@@ -189,9 +194,7 @@ static inline __attribute__((always_inline)) void fill_words(mr_word *d, uint32_
     }
 #endif
 #if MR_LANES64
-    /* two words per store (unaligned 16-byte stores of the host) */
-    typedef mr_word __attribute__((vector_size(2 * sizeof(mr_word)), may_alias,
-                                   aligned(sizeof(mr_word)))) mr_word2;
+    /* two words per store (mr_word2) */
     const mr_word2 w2 = {w, w};
     for (; k + 32u <= words; k += 32u) {
         mr_word2 *d2 = (mr_word2 *)(void *)(d + k);
@@ -249,10 +252,8 @@ static inline __attribute__((always_inline)) void fill_words2(mr_word *d, mr_wor
                                                               uint32_t words, mr_word w,
                                                               mr_word v)
 {
-    /* pairs of words (unaligned 16-byte stores of the host): 16 pairs
-     * per step, then 8, then single pairs, then a last word */
-    typedef mr_word __attribute__((vector_size(2 * sizeof(mr_word)), may_alias,
-                                   aligned(sizeof(mr_word)))) mr_word2;
+    /* pairs of words (mr_word2): 16 pairs per step, then 8, then single
+     * pairs, then a last word */
     const mr_word2 w2 = {w, w}, v2 = {v, v};
     mr_word2 *d2 = (mr_word2 *)(void *)d, *e2 = (mr_word2 *)(void *)e;
     mr_word2 *const end = d2 + (words / 32u) * 16u;
@@ -1903,7 +1904,9 @@ static inline uint64_t dbs_of(uint32_t db)
  * the caller has loaded (lo, hi: the edge bounds before the clamp; z,
  * c0..c2, q0: the plane values at (lo, y)). The planes a mode does not
  * use are constant 0 (tri_setup: flat colours and the q of affine ones
- * have value and gradients 0), so they are not stepped. */
+ * have value and gradients 0), so they are not stepped. (tri_step_one
+ * is not written as this on t's own values: GCC vectorizes that form,
+ * +13 K instructions on 1-row bands.) */
 static inline __attribute__((always_inline)) void row1_step(tri_st *t, int y, int32_t lo,
                                                            int32_t hi, uint32_t z, uint32_t c0,
                                                            uint32_t c1, uint32_t c2,

@@ -85,8 +85,9 @@ uint32_t mr_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
  * Checked against the 64-bit C expression on the Cortex-M0 (3.1 M calls:
  * every dn >> 15 at every shift, every q < 2^20, edge and random cq) by
  * make t1-persp-check (tests/targets/persp_t1.c). */
-#define MR_PT1_DIGITS(k)                                                       \
-    "lsls  r2, r2, r5\n\t"                                                     \
+/* one 12-bit digit of the partial remainder r2: est = ((r2 >> 15) R) >> 19
+ * in r7, r2 = (r2 << 12) - est dn, compared with dn */
+#define MR_PT1_DIGIT_EST                                                       \
     "lsrs  r7, r2, #15\n\t"                                                    \
     "muls  r7, r6, r7\n\t"                                                     \
     "lsrs  r7, r7, #19\n\t"                                                    \
@@ -94,20 +95,14 @@ uint32_t mr_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
     "muls  r1, r4, r1\n\t"                                                     \
     "lsls  r2, r2, #12\n\t"                                                    \
     "subs  r2, r2, r1\n\t"                                                     \
-    "cmp   r2, r4\n\t"                                                         \
+    "cmp   r2, r4\n\t"
+#define MR_PT1_DIGITS(k)                                                       \
+    "lsls  r2, r2, r5\n\t" MR_PT1_DIGIT_EST                                    \
     "blo   .Lpt1_d1_" k "\n\t"                                                 \
     "subs  r2, r2, r4\n\t"                                                     \
     "adds  r7, r7, #1\n"                                                       \
     ".Lpt1_d1_" k ":\n\t"                                                      \
-    "lsls  r3, r7, #12\n\t"                                                    \
-    "lsrs  r7, r2, #15\n\t"                                                    \
-    "muls  r7, r6, r7\n\t"                                                     \
-    "lsrs  r7, r7, #19\n\t"                                                    \
-    "mov   r1, r7\n\t"                                                         \
-    "muls  r1, r4, r1\n\t"                                                     \
-    "lsls  r2, r2, #12\n\t"                                                    \
-    "subs  r2, r2, r1\n\t"                                                     \
-    "cmp   r2, r4\n\t"                                                         \
+    "lsls  r3, r7, #12\n\t" MR_PT1_DIGIT_EST                                   \
     "adcs  r3, r3, r7\n\t"
 /* channel k: cq in r2, the colour stored to c[k] (offset off); lr =
  * 2^15. 0 <= cq < q is one unsigned compare (q < 2^31: a negative cq is
