@@ -69,6 +69,23 @@
 #define MR_PERSP_SEGMENT_PX 16
 #endif
 
+/** Affine fallback of the perspective path: a perspective triangle whose
+ * bound on |perspective - affine| colour (dc dq / (4 qmin), mr_raster.c's
+ * header) is below MR_PERSP_FLAT_HALF_LSB / 2 LSB of 8-bit colour is drawn
+ * with affine colours, the others with exact colours per segment.
+ *   1 (default): below 1/2 LSB; the project's conformance figures.
+ *   2: below 1 LSB, so a pixel rounds to within 1 level of the exactly
+ *     rounded perspective colour (GL_NICEST's allowance); measured within 1
+ *     level of the build with 0 and of the default in every test scene
+ *     (make test-persp-tol). Conformance PSNR against OSMesa is 0.1-0.3 dB
+ *     lower in 3 of 37 scenes (lit_spec10 56.6 -> 56.3 dB). sphere1472:
+ *     x86 -11 %, Cortex-M0 -14 % (docs/performance.md).
+ *   0: never (every perspective triangle takes the exact path).
+ * No code or RAM cost: it is the constant of one compare in the setup. */
+#ifndef MR_PERSP_FLAT_HALF_LSB
+#define MR_PERSP_FLAT_HALF_LSB 1
+#endif
+
 /** Snapshot of the GL state taken at frame start and restored before every
  * geometry pass (a pass re-runs the draw callback when the bin is too small).
  * 0 saves MR_SNAPSHOT_BYTES (below) of context and the bin bytes it may
@@ -240,6 +257,9 @@
 #endif
 #if (MR_PERSP_SEGMENT_PX & (MR_PERSP_SEGMENT_PX - 1)) != 0
 #error "MR_PERSP_SEGMENT_PX must be a power of two"
+#endif
+#if MR_PERSP_FLAT_HALF_LSB < 0 || MR_PERSP_FLAT_HALF_LSB > 2
+#error "MR_PERSP_FLAT_HALF_LSB must be 0, 1 or 2 (beyond 1 LSB of the exact colour)"
 #endif
 #if (MR_CFG_FORMATS & 0x3F) == 0
 #error "MR_CFG_FORMATS must enable at least one pixel format"

@@ -19,7 +19,9 @@
  *                MR_PERSP_SEGMENT_PX pixels and at the span end, linear in
  *                between (error < 1 LSB of 8-bit colour for segments of 16).
  *   affine for nearly flat q: a perspective triangle whose vertex q and
- *                colour spreads satisfy dc (qmax - qmin) < 2 qmin (dc the
+ *                colour spreads satisfy dc (qmax - qmin) < 2 qmin (the
+ *                default MR_PERSP_FLAT_HALF_LSB 1; 2 h qmin for h: below
+ *                h/2 LSB, 0: never; mr_config.h) (dc the
  *                largest per-channel vertex spread in 8-bit LSB, q the
  *                normalized 1/w above) is drawn with affine colours.
  *                Bound: with screen barycentrics l_i (l_i >= 0 inside,
@@ -1221,7 +1223,7 @@ static MR_SETUP_INLINE int persp_flat_enough_t(const mr_bvert *a, const mr_bvert
     if (c->invw_e > emax) emax = c->invw_e;
     int sa = emax - a->invw_e, sb = emax - b->invw_e, sc = emax - c->invw_e;
     if (sa > 1 || sb > 1 || sc > 1)
-        return 0; /* qmin < qmax / 2: passes only for dc <= 1 */
+        return 0; /* qmin < qmax / 2: passes only for dc < 2 MR_PERSP_FLAT_HALF_LSB */
     uint32_t qa = (uint32_t)a->invw_m >> sa, qb = (uint32_t)b->invw_m >> sb,
              qc = (uint32_t)c->invw_m >> sc;
     uint32_t qmin = qa, qmax = qa;
@@ -1239,8 +1241,9 @@ static MR_SETUP_INLINE int persp_flat_enough_t(const mr_bvert *a, const mr_bvert
         if (cc[k] > hi) hi = cc[k];
         if (hi - lo > dc) dc = hi - lo;
     }
-    /* dc <= 255, qmax - qmin < 2^16: the product fits 32 bits */
-    return dc * (qmax - qmin) < 2u * qmin;
+    /* dc <= 255, qmax - qmin < 2^16: the product fits 32 bits; the bound
+     * dc dq / (4 qmin) < MR_PERSP_FLAT_HALF_LSB / 2 (mr_config.h) */
+    return dc * (qmax - qmin) < 2u * MR_PERSP_FLAT_HALF_LSB * qmin;
 }
 
 /* tri_setup_visit's (inlined there, its one caller, as before) */

@@ -40,3 +40,20 @@ $(BUILD)/mr-ref-gl: $(BUILD)/tests/ref/mr-ref-gl.o $(REF_GL_OBJ) $(SIM_LIB)
 $(BUILD)/mr-compare: $(BUILD)/tests/ref/mr-compare.o $(REF_CMP_OBJ) $(SIM_LIB)
 	@echo "  LINK    $@"
 	$(Q)$(HOSTCC) $(HOST_LDFLAGS) $^ $(HOST_LDLIBS) -o $@
+
+# make test-persp-tol: the affine fallback of the perspective path
+# (MR_PERSP_FLAT_HALF_LSB, core/mr_config.h). The wider setting (2) passes
+# the conformance suite against OSMesa, and the frames of the default (1)
+# and of 2 are within 1 level per channel of a build without the fallback
+# (0) (tests/persp_tol.sh). Each setting is a build of its own under
+# $(BUILD)/ptol.
+PTOL_DIR := $(BUILD)/ptol
+.PHONY: test-persp-tol
+test-persp-tol: $(BUILD)/mr-render $(BUILD)/mr-compare
+	$(Q)for h in 0 2; do \
+		$(MAKE) --no-print-directory BUILD=$(PTOL_DIR)/h$$h \
+		MR_DEFS='$(MR_DEFS) -DMR_PERSP_FLAT_HALF_LSB='$$h \
+		$(PTOL_DIR)/h$$h/mr-render $(PTOL_DIR)/h$$h/tests/test_conform || exit 1; done
+	$(Q)$(PTOL_DIR)/h2/tests/test_conform
+	$(Q)sh tests/persp_tol.sh $(BUILD)/mr-compare $(PTOL_DIR)/out $(PTOL_DIR)/h0/mr-render \
+		$(BUILD)/mr-render $(PTOL_DIR)/h2/mr-render

@@ -32,5 +32,10 @@ bench:
 else
 bench: bench-core
 endif
+# (plus the sphere and lights with MR_PERSP_FLAT_HALF_LSB=2, a build of its own)
+BENCH_TOL_DIR := $(BUILD)/ptol/h2
 bench-core: $(BUILD)/mr-render $(BENCH_TOOLS) $(BENCH_DIR)/.inputs
-	$(Q)BENCH_SPHERE=$(BENCH_SPHERE) CC=$(CC) sh tools/bench/run_bench.sh $(BUILD) docs/performance.md
+	$(Q)$(MAKE) --no-print-directory BUILD=$(BENCH_TOL_DIR) \
+		MR_DEFS='$(MR_DEFS) -DMR_PERSP_FLAT_HALF_LSB=2' $(BENCH_TOL_DIR)/mr-render
+	$(Q)BENCH_SPHERE=$(BENCH_SPHERE) BENCH_TOL_RENDER=$(BENCH_TOL_DIR)/mr-render CC=$(CC) \
+		sh tools/bench/run_bench.sh $(BUILD) docs/performance.md

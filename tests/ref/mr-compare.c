@@ -3,6 +3,7 @@
  *
  *   mr-compare A.ppm B.ppm [--scene S.scn | --clear R G B] [--diff D.ppm]
  *              [--triptych T.ppm] [--max-coverage PCT] [--min-psnr DB]
+ *              [--max-diff N]
  *
  * The background of each image is its most frequent colour within 2 levels
  * of the scene's clear colour (renderers round it differently; --scene
@@ -29,6 +30,8 @@ static const char usage_text[] =
     "  --triptych T.ppm      write A | B | diff side by side\n"
     "  --max-coverage PCT    fail (exit 1) when the coverage mismatch is larger\n"
     "  --min-psnr DB         fail (exit 1) when the PSNR is lower\n"
+    "  --max-diff N          fail (exit 1) when a channel of a pixel differs by more\n"
+    "                        than N levels (0..255)\n"
     "  -h, --help            this text\n";
 
 static double num(const char *s)
@@ -71,7 +74,7 @@ static void find_bg(const uint8_t *img, int w, int h, const uint8_t bg[3], uint8
 int main(int argc, char **argv)
 {
     const char *in[2] = {NULL, NULL}, *diff = NULL, *trip = NULL, *scene = NULL;
-    double clear[3] = {0, 0, 0}, max_cov = -1, min_psnr = -1;
+    double clear[3] = {0, 0, 0}, max_cov = -1, min_psnr = -1, max_diff = -1;
     int nin = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -92,6 +95,13 @@ int main(int argc, char **argv)
             max_cov = num(argv[++i]);
         } else if (!strcmp(a, "--min-psnr") && left >= 1) {
             min_psnr = num(argv[++i]);
+        } else if (!strcmp(a, "--max-diff") && left >= 1) {
+            max_diff = num(argv[++i]);
+            if (max_diff < 0 || max_diff > 255 || max_diff != floor(max_diff)) {
+                fprintf(stderr, "mr-compare: --max-diff takes a level 0..255, not '%s'\n%s",
+                        argv[i], usage_text);
+                return 2;
+            }
         } else if (a[0] == '-' && a[1]) {
             fprintf(stderr, "mr-compare: unknown option or missing value '%s'\n%s", a,
                     usage_text);
@@ -158,6 +168,8 @@ int main(int argc, char **argv)
     if (!rc && max_cov >= 0 && c.coverage_pct > max_cov)
         rc = 1;
     if (!rc && min_psnr >= 0 && c.psnr_db < min_psnr)
+        rc = 1;
+    if (!rc && max_diff >= 0 && c.max_diff > (int)max_diff)
         rc = 1;
     free(img[0]);
     free(img[1]);

@@ -83,6 +83,33 @@ st=$($R $BS -o $T/st.ppm --format rgb565 --band 10 --bin-bytes $BINB --stats)
 PASS24=$(echo "$st" | sed 's/.*passes \([0-9]*\),.*/\1/')
 RAM24=$((CTX + 320 * 10 * 4 + BINB))
 echo "24 KB configuration (sphere, 10-row bands, bin $BINB bytes): $TOT24 instructions, $PASS24 passes, RAM $RAM24 bytes"
+# The wider affine fallback (MR_PERSP_FLAT_HALF_LSB=2, core/mr_config.h): not
+# the default; BENCH_TOL_RENDER names an mr-render built with it.
+TOLTAB=$T/tol.md
+: > $TOLTAB
+if [ -n "${BENCH_TOL_RENDER}" ]; then
+    echo "bench: MR_PERSP_FLAT_HALF_LSB=2 (sphere and lights, full, 10-row, 1-row, 24 KB)" >&2
+    for s in $BS $T/lights.scn; do
+        n=$(basename $s .scn)
+        for band in 240 10 1 24k; do
+            lab=$band; opt="--band $band"
+            [ $band = 240 ] && lab=full
+            [ $band = 24k ] && { [ $n = lights ] && continue; opt="--band 10 --bin-bytes $BINB"; lab="10, 24 KB"; }
+            # shellcheck disable=SC2086
+            valgrind --tool=callgrind --toggle-collect=mr_next_band \
+                --callgrind-out-file=$T/cg.tol $BENCH_TOL_RENDER $s -o $T/tol.ppm \
+                --format rgb565 $opt >/dev/null 2>&1
+            TT=$(callgrind_annotate $T/cg.tol 2>/dev/null | awk '/PROGRAM TOTALS/{gsub(",","",$1); print $1}')
+            # shellcheck disable=SC2086
+            valgrind --tool=callgrind --toggle-collect=mr_next_band \
+                --callgrind-out-file=$T/cg.tol1 $R $s -o $T/tol.ppm \
+                --format rgb565 $opt >/dev/null 2>&1
+            T1=$(callgrind_annotate $T/cg.tol1 2>/dev/null | awk '/PROGRAM TOTALS/{gsub(",","",$1); print $1}')
+            echo "MR_PERSP_FLAT_HALF_LSB=2: $n $lab: $TT instructions (default $T1)"
+            echo "| $n | $lab | $(echo $T1 | sed ':a;s/\B[0-9]\{3\}\>/,&/;ta') | $(echo $TT | sed ':a;s/\B[0-9]\{3\}\>/,&/;ta') | $(awk -v a=$T1 -v b=$TT 'BEGIN{printf "%+.1f %%", (b-a)*100/a}') |" >> $TOLTAB
+        done
+    done
+fi
 SPI=$(awk 'BEGIN{printf "%.2f", 320*240*2*8/62.5e6*1e3}')
 echo "SPI wire time of a 320x240 RGB565 frame at 62.5 MHz: $SPI ms"
 {
@@ -105,6 +132,16 @@ echo "= $RAM24 bytes): $TOT24 instructions per frame in $PASS24 geometry pass(es
 echo
 echo "SPI wire time of a 320x240 RGB565 frame at 62.5 MHz: $SPI ms."
 echo
+if [ -s $TOLTAB ]; then
+echo "With the wider affine fallback of the perspective path, MR_PERSP_FLAT_HALF_LSB=2"
+echo "(core/mr_config.h; not the default: pixels within 1 level of the exact path and of the"
+echo "default, conformance PSNR up to 0.3 dB lower; make test-persp-tol checks it):"
+echo
+echo "| scene | band | default | MR_PERSP_FLAT_HALF_LSB=2 | change |"
+echo "|---|---|---|---|---|"
+cat $TOLTAB
+echo
+fi
 if [ -f docs/performance-notes.md ]; then cat docs/performance-notes.md; fi
 } > $DOC
 echo "wrote $DOC"
