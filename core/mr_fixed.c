@@ -318,25 +318,31 @@ static const uint32_t mr_exp_tab[64] = {
 #define MR_INVLN2_Q30 1549082005   /* 1 / ln 2 */
 #define MR_LN2_Q32 2977044472u     /* ln 2 */
 
-/* log2(x / 2^16) in Q32 for x in [1, 65535] (negative). */
+/* log2(x / 2^16) in Q32 for x in [1, 65535] (negative).
+ * Every product has factors within 32 bits (mr_umul64_fit / mr_smul64_fit:
+ * no 64 x 64 library call on Armv6-M): m < 2^32 and mr_log_inv < 2^16;
+ * m / 2^31 is in [1 + i/64, 1 + (i+1)/64) and r_i / 2^16 within 2^-17 of
+ * 1 / (1 + (i + 1/2) / 64), so |t| <= 2^32 (1/129 + 2^-16) < 2^25; then
+ * |t2| < 2^18, |t3| < 2^11 (t3 21845 < 2^26), |s| < 2^26; MR_INVLN2_Q30
+ * < 2^31. */
 static int64_t mr_log2_q16(uint32_t x)
 {
     int k = 31 - mr_clz64(x) + 32; /* msb position, 0..15 */
     uint32_t m = x << (31 - k);     /* [2^31, 2^32) */
     unsigned i = (m >> 25) & 63u;
-    uint64_t p = (uint64_t)m * mr_log_inv[i]; /* (1 + t) * 2^47 */
+    uint64_t p = mr_umul64_fit(m, mr_log_inv[i]); /* (1 + t) * 2^47 */
     int64_t t = ((int64_t)p - ((int64_t)1 << 47) + (1 << 14)) >> 15; /* Q32 */
-    int64_t t2 = (t * t + ((int64_t)1 << 31)) >> 32;
-    int64_t t3 = (t2 * t + ((int64_t)1 << 31)) >> 32;
-    int64_t s = t - (t2 >> 1) + ((t3 * 21845) >> 16);
-    int64_t l = (s * MR_INVLN2_Q30 + (1 << 29)) >> 30;
+    int64_t t2 = (mr_smul64_fit(t, t) + ((int64_t)1 << 31)) >> 32;
+    int64_t t3 = (mr_smul64_fit(t2, t) + ((int64_t)1 << 31)) >> 32;
+    int64_t s = t - (t2 >> 1) + (mr_smul32_fit(t3, 21845) >> 16);
+    int64_t l = (mr_smul64_fit(s, MR_INVLN2_Q30) + (1 << 29)) >> 30;
     return l + (int64_t)mr_log_tab[i] + (int64_t)(k - 16) * ((int64_t)1 << 32);
 }
 
 mr_q16_t mr_pow_unit_q16(mr_q16_t x, mr_q16_t e)
 {
     int64_t n;
-    uint64_t f, g, u, u2, u3, p, prod;
+    uint64_t f, g, u, u2, u3, d, prod;
     unsigned i, j;
     if (e <= 0 || x >= MR_Q16_ONE)
         return MR_Q16_ONE;
@@ -345,7 +351,19 @@ mr_q16_t mr_pow_unit_q16(mr_q16_t x, mr_q16_t e)
     if (e > MR_Q16_INT(128))
         e = MR_Q16_INT(128);
     /* n = -e * log2(x) in Q48, >= 0 */
+#if MR_MUL32_ONLY
+    {
+        /* e L with L = log2 in [-2^36, 0] as Lh 2^32 + Ll (Lh = floor(L /
+         * 2^32) in [-16, 0], Ll in [0, 2^32)): e Lh fits int32 (e <= 2^23),
+         * and the sum mod 2^64 is the exact product (|e L| <= 2^59) */
+        int64_t L = mr_log2_q16((uint32_t)x);
+        int32_t Lh = (int32_t)(L >> 32);
+        uint64_t el = ((uint64_t)(int64_t)(e * Lh) << 32) + mr_umul64((uint32_t)e, (uint32_t)L);
+        n = -(int64_t)el;
+    }
+#else
     n = -((int64_t)e * mr_log2_q16((uint32_t)x));
+#endif
     if (n < 0)
         n = 0;
     if (n >= (int64_t)17 << 48) /* x^e <= 2^-17: rounds to 0 */
@@ -353,12 +371,15 @@ mr_q16_t mr_pow_unit_q16(mr_q16_t x, mr_q16_t e)
     i = (unsigned)(n >> 48);
     f = (uint64_t)n & (((uint64_t)1 << 48) - 1);
     j = (unsigned)(f >> 42);
-    g = (f & (((uint64_t)1 << 42) - 1)) >> 16;   /* Q32, < 2^-6 */
-    u = (g * MR_LN2_Q32 + ((uint64_t)1 << 31)) >> 32; /* g ln2, Q32 */
-    u2 = (u * u) >> 32;
-    u3 = (u2 * u) >> 32;
-    /* e^-u = 1 - u + u^2/2 - u^3/6, Q32 */
-    p = ((uint64_t)1 << 32) - u + (u2 >> 1) - ((u3 * 10923u) >> 16);
-    prod = (uint64_t)mr_exp_tab[j] * p;            /* Q63 */
+    g = (f & (((uint64_t)1 << 42) - 1)) >> 16;   /* Q32, < 2^-6: g < 2^26 */
+    /* factors within 32 bits from here on: u < 2^26, u2 < 2^20, u3 < 2^14 */
+    u = (mr_umul64_fit(g, MR_LN2_Q32) + ((uint64_t)1 << 31)) >> 32; /* g ln2, Q32 */
+    u2 = mr_umul64_fit(u, u) >> 32;
+    u3 = mr_umul64_fit(u2, u) >> 32;
+    /* e^-u = 1 - u + u^2/2 - u^3/6, Q32, as 2^32 - d with d in [0, 2^26)
+     * (u2 / 2 <= u, u3 10923 < 2^28); d = 0 only for u = 0 */
+    d = u - (u2 >> 1) + (mr_umul32_fit(u3, 10923u) >> 16);
+    /* exp_tab[j] (2^32 - d), Q63, exact mod 2^64 (the value is positive) */
+    prod = ((uint64_t)mr_exp_tab[j] << 32) - mr_umul64_fit(mr_exp_tab[j], d);
     return (mr_q16_t)((prod + ((uint64_t)1 << (46 + i))) >> (47 + i));
 }

@@ -174,6 +174,38 @@ static inline int64_t mr_smul64_fit(int64_t a, int64_t b)
 #endif
 }
 
+/* a * b for int64 (uint64) values whose product the caller bounds to
+ * int32 (uint32): one 32-bit multiply where the multiplier has no 64-bit
+ * product (MR_MUL32_ONLY), the plain product elsewhere */
+static inline int64_t mr_smul32_fit(int64_t a, int64_t b)
+{
+#if MR_MUL32_ONLY
+    return (int32_t)a * (int32_t)b;
+#else
+    return a * b;
+#endif
+}
+
+static inline uint64_t mr_umul32_fit(uint64_t a, uint64_t b)
+{
+#if MR_MUL32_ONLY
+    return (uint32_t)a * (uint32_t)b;
+#else
+    return a * b;
+#endif
+}
+
+/* the same as mr_smul64_fit for uint64 values the caller bounds to uint32
+ * (mr_umul64) */
+static inline uint64_t mr_umul64_fit(uint64_t a, uint64_t b)
+{
+#if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(__OPTIMIZE_SIZE__)
+    return mr_umul64((uint32_t)a, (uint32_t)b);
+#else
+    return a * b;
+#endif
+}
+
 /* MR_SOFT_DIV: the target has no hardware divide (Armv6-M: Cortex-M0/M0+),
  * where a libgcc 64-bit division (__aeabi_ldivmod) costs several hundred
  * instructions. The hot divisions then take the exact routines below
