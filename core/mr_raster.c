@@ -1577,15 +1577,412 @@ static __attribute__((noinline)) void tri_step_one(tri_st *t)
     t->next_row++;
 }
 
-/* MR_ROW_LATE: the row loop steps its edge walks and plane values after
- * the span, not before it, where the stepped values and the row's would
- * both be live across the pixel loop (64-bit hosts: -19 K instructions on
- * the sphere; Armv6-M with the Thumb-1 pixel loop: -25 K, whose eight low
- * registers hold neither set). MR_ROW_DEAD_SKIP: a triangle that ends in
- * the visit skips the write-back of its state (64-bit hosts, -6 K; with
- * the C pixel loop on Armv6-M it made fill 8 % slower). */
+#if MR_ASM_T1
+/* The multi-row loop's row step on t itself (Armv6-M, MR_ASM_T1: the
+ * tri_rows_t below): t moved from row y to y + 1 as by MR_ROW_STEP /
+ * tri_step_one, the same integers:
+ *   H[0]: q += sq, r += sr; when r >= D: r -= D, q++;
+ *   L[0]: q += sq, r -= sr; when r < 0: r += D, q++, and the planes take
+ *   one gx more;
+ *   planes, mod 2^32: v += st (+ gx) for zl (_z, flat), zl and cl[0..2]
+ *   (_zc, smooth affine), zl, cl[0..2] and ql (_zcq, perspective), the
+ *   others untouched, as in MR_ROW_STEP.
+ * The edge sums do not overflow (0 <= r, sr < D < 2^20, edda_init): the
+ * sign of the 32-bit difference is r < 0 (bmi), the signed compare r >=
+ * D is blt's complement. The C loop holds these 20-26 values in stack
+ * slots (eight low registers): ~70 instructions a row of loads, moves
+ * through ip, adds and stores; here one ldm per record and one stm or two
+ * stores for its update, ~30 with the call.
+ * AAPCS: r0 = t walks the fields (L[0] at t + 20, H[0] at t + 60: q, r,
+ * sq, sr, D; zl at t + 100, cl 104..112, ql 116; stz 120, stc 124..132,
+ * stq 136; gxz 140, gxc 144..152, gxq 156: mr_row_t1_layout), r1-r5 a
+ * record (q r sq sr D) or the plane values, r5-r7 their steps; of r4-r7
+ * those used pushed and popped; r1-r3 caller-saved; flags clobbered; no
+ * other register or stack. */
+void mr_row_step_z_t1(tri_st *t);
+void mr_row_step_zc_t1(tri_st *t);
+void mr_row_step_zcq_t1(tri_st *t);
+typedef char mr_row_t1_layout[(offsetof(tri_st, L) == 20 && offsetof(tri_st, H) == 60 &&
+                               sizeof(edda) == 20 && offsetof(edda, D) == 16 &&
+                               offsetof(tri_st, zl) == 100 && offsetof(tri_st, ql) == 116 &&
+                               offsetof(tri_st, stz) == 120 && offsetof(tri_st, stq) == 136 &&
+                               offsetof(tri_st, gxz) == 140 && offsetof(tri_st, gxq) == 156)
+                                  ? 1
+                                  : -1];
+/* the edges, r0 = t: H[0] stepped and stored, L[0] stepped and, without
+ * its carry, stored (r0 = t + 28); with the carry (r2 < 0, r0 = t + 40)
+ * to 2f */
+#define MR_RS_T1_EDGES                                                         \
+    "adds  r0, #60\n\t"                                                        \
+    "ldm   r0!, {r1, r2, r3, r4, r5}\n\t" /* H[0]; r0 = t + 80 */              \
+    "adds  r1, r1, r3\n\t"                                                     \
+    "adds  r2, r2, r4\n\t"                                                     \
+    "cmp   r2, r5\n\t"                                                         \
+    "blt   1f\n\t"                                                             \
+    "subs  r2, r2, r5\n\t"                                                     \
+    "adds  r1, #1\n"                                                           \
+    "1:\n\t"                                                                   \
+    "subs  r0, #60\n\t" /* t + 20 */                                           \
+    "str   r1, [r0, #40]\n\t"                                                  \
+    "str   r2, [r0, #44]\n\t"                                                  \
+    "ldm   r0!, {r1, r2, r3, r4, r5}\n\t" /* L[0]; r0 = t + 40 */              \
+    "adds  r1, r1, r3\n\t"                                                     \
+    "subs  r2, r2, r4\n\t"                                                     \
+    "bmi   2f\n\t"                                                             \
+    "subs  r0, #20\n\t"                                                        \
+    "stm   r0!, {r1, r2}\n\t" /* r0 = t + 28 */
+/* L[0]'s carry: r += D, q++, stored (r0 = t + 28) */
+#define MR_RS_T1_CARRY                                                         \
+    "2:\n\t"                                                                   \
+    "adds  r2, r2, r5\n\t"                                                     \
+    "adds  r1, #1\n\t"                                                         \
+    "subs  r0, #20\n\t"                                                        \
+    "stm   r0!, {r1, r2}\n\t"
+/* _zcq: zl, cl[0..2], ql (r1-r5) from r0 = t + 28 plus st (r0 left at
+ * t + 140 = &gxz) */
+#define MR_RS_T1_ZCQ_ST                                                        \
+    "adds  r0, #72\n\t"                                                        \
+    "ldm   r0!, {r1, r2, r3, r4, r5}\n\t"                                      \
+    "ldm   r0!, {r6, r7}\n\t"                                                  \
+    "adds  r1, r1, r6\n\t"                                                     \
+    "adds  r2, r2, r7\n\t"                                                     \
+    "ldm   r0!, {r6, r7}\n\t"                                                  \
+    "adds  r3, r3, r6\n\t"                                                     \
+    "adds  r4, r4, r7\n\t"                                                     \
+    "ldm   r0!, {r6}\n\t"                                                      \
+    "adds  r5, r5, r6\n\t"
+/* _zc: zl, cl[0..2] (r1-r4) from r0 = t + 28 plus st (r0 left at t + 136) */
+#define MR_RS_T1_ZC_ST                                                         \
+    "adds  r0, #72\n\t"                                                        \
+    "ldm   r0!, {r1, r2, r3, r4}\n\t"                                          \
+    "adds  r0, #4\n\t"                                                         \
+    "ldm   r0!, {r5, r6}\n\t"                                                  \
+    "adds  r1, r1, r5\n\t"                                                     \
+    "adds  r2, r2, r6\n\t"                                                     \
+    "ldm   r0!, {r5, r6}\n\t"                                                  \
+    "adds  r3, r3, r5\n\t"                                                     \
+    "adds  r4, r4, r6\n\t"
+/* one function: name, pushed registers, the code */
+#define MR_RS_T1_FN(name, regs, code)                                          \
+    ".pushsection .text." name ",\"ax\",%progbits\n\t"                         \
+    ".balign 2\n\t"                                                            \
+    ".global " name "\n\t"                                                     \
+    ".hidden " name "\n\t"                                                     \
+    ".type " name ", %function\n\t"                                            \
+    ".thumb_func\n" name ":\n\t"                                               \
+    "push  {" regs ", lr}\n\t" code                                            \
+    ".size " name ", . - " name "\n\t"                                         \
+    ".popsection\n\t"
+__asm__(".syntax unified\n\t"
+        ".thumb\n\t"
+        MR_RS_T1_FN("mr_row_step_z_t1", "r4, r5",
+                    MR_RS_T1_EDGES
+                    "ldr   r1, [r0, #72]\n\t" /* zl */
+                    "ldr   r2, [r0, #92]\n\t" /* stz */
+                    "adds  r1, r1, r2\n\t"
+                    "str   r1, [r0, #72]\n\t"
+                    "pop   {r4, r5, pc}\n\t"
+                    MR_RS_T1_CARRY
+                    "ldr   r1, [r0, #72]\n\t"
+                    "ldr   r2, [r0, #92]\n\t"
+                    "ldr   r3, [r0, #112]\n\t" /* gxz */
+                    "adds  r1, r1, r2\n\t"
+                    "adds  r1, r1, r3\n\t"
+                    "str   r1, [r0, #72]\n\t"
+                    "pop   {r4, r5, pc}\n\t")
+        MR_RS_T1_FN("mr_row_step_zc_t1", "r4, r5, r6",
+                    MR_RS_T1_EDGES MR_RS_T1_ZC_ST
+                    "subs  r0, #36\n\t"
+                    "stm   r0!, {r1, r2, r3, r4}\n\t"
+                    "pop   {r4, r5, r6, pc}\n\t"
+                    MR_RS_T1_CARRY MR_RS_T1_ZC_ST
+                    "adds  r0, #4\n\t" /* gxz */
+                    "ldm   r0!, {r5, r6}\n\t"
+                    "adds  r1, r1, r5\n\t"
+                    "adds  r2, r2, r6\n\t"
+                    "ldm   r0!, {r5, r6}\n\t"
+                    "adds  r3, r3, r5\n\t"
+                    "adds  r4, r4, r6\n\t"
+                    "subs  r0, #56\n\t"
+                    "stm   r0!, {r1, r2, r3, r4}\n\t"
+                    "pop   {r4, r5, r6, pc}\n\t")
+        MR_RS_T1_FN("mr_row_step_zcq_t1", "r4, r5, r6, r7",
+                    MR_RS_T1_EDGES MR_RS_T1_ZCQ_ST
+                    "subs  r0, #40\n\t"
+                    "stm   r0!, {r1, r2, r3, r4, r5}\n\t"
+                    "pop   {r4, r5, r6, r7, pc}\n\t"
+                    MR_RS_T1_CARRY MR_RS_T1_ZCQ_ST
+                    "ldm   r0!, {r6, r7}\n\t" /* gxz, gxc[0] */
+                    "adds  r1, r1, r6\n\t"
+                    "adds  r2, r2, r7\n\t"
+                    "ldm   r0!, {r6, r7}\n\t"
+                    "adds  r3, r3, r6\n\t"
+                    "adds  r4, r4, r7\n\t"
+                    "ldm   r0!, {r6}\n\t"
+                    "adds  r5, r5, r6\n\t"
+                    "subs  r0, #60\n\t"
+                    "stm   r0!, {r1, r2, r3, r4, r5}\n\t"
+                    "pop   {r4, r5, r6, r7, pc}\n\t")
+#ifndef __ARM_ASM_SYNTAX_UNIFIED__
+        ".syntax divided\n\t"
+#endif
+        );
+/* mr_rows_zs565_t1's rows: the colour and depth row of the first (left
+ * at the row after the last), their pitches in bytes, the row count (>= 1)
+ * and the last pixel of a row */
+typedef struct mr_rows_t1 {
+    uint8_t *crow;
+    mr_z16_t *zrow;
+    uint32_t pitch, zpitch;
+    int32_t n, W1;
+} mr_rows_t1;
+/* The rows of a depth-tested smooth affine RGB565 triangle (tri_rows_t,
+ * mode 3) up to its next side switch: rp->n >= 1 rows from t's walk on,
+ * each span the stores of MR_ROW_DRAW's span565_zs_t1 (pixels lo ..
+ * min(hi, W1), lo >= 0 as there; none when lo > hi), then t stepped by
+ * mr_row_step_zc_t1's code and crow, zrow by their pitches; rp->crow and
+ * rp->zrow left at the row after the last.
+ * AAPCS: r0 = t, r1 = rp; r4-r11 saved (pushed, r8-r11 through r4-r7),
+ * a 32-byte frame: [sp] t, [sp, #4] crow, #8 zrow, #12 pitch, #16 zpitch
+ * (bytes), #20 rows left, #24 W1 (rp's fields in that order), #28 rp.
+ * The pixel loop's registers as in span565_zs_t1: r1 z, r2 r, r3 G = g
+ * 2^8, r4 ce, r5 ze, r6 the byte offset 2 k (2 (lo - hi' - 1) up to -2,
+ * hi' = min(hi, W1)), r0 and r7 temporaries; b in ip, the steps gxz,
+ * gxc[0], gxc[1] 2^8 and gxc[2] in r8-r11 for all the rows (constant),
+ * W1 in lr. */
+void mr_rows_zs565_t1(tri_st *t, mr_rows_t1 *rp);
+typedef char mr_rows_t1_layout[(offsetof(mr_rows_t1, crow) == 0 &&
+                                offsetof(mr_rows_t1, zrow) == 4 &&
+                                offsetof(mr_rows_t1, pitch) == 8 &&
+                                offsetof(mr_rows_t1, zpitch) == 12 &&
+                                offsetof(mr_rows_t1, n) == 16 && offsetof(mr_rows_t1, W1) == 20 &&
+                                sizeof(mr_rows_t1) == 24)
+                                   ? 1
+                                   : -1];
+/* the rows functions' next row (frame as there): crow, zrow stepped, the
+ * rows left counted down, back to row while some are left, else crow and
+ * zrow stored to rp */
+#define MR_RS_T1_NEXT(row)                                                     \
+    "add   r0, sp, #4\n\t"                                                     \
+    "ldm   r0!, {r1, r2, r3, r4}\n\t" /* crow zrow pitch zpitch */             \
+    "adds  r1, r1, r3\n\t"                                                     \
+    "adds  r2, r2, r4\n\t"                                                     \
+    "subs  r0, #16\n\t"                                                        \
+    "stm   r0!, {r1, r2}\n\t"                                                  \
+    "ldr   r0, [sp, #20]\n\t"                                                  \
+    "subs  r0, #1\n\t"                                                         \
+    "str   r0, [sp, #20]\n\t"                                                  \
+    "bne   " row "\n\t"                                                        \
+    "ldr   r0, [sp, #28]\n\t"                                                  \
+    "stm   r0!, {r1, r2}\n\t" /* rp->crow, rp->zrow */
+__asm__(".syntax unified\n\t"
+        ".thumb\n\t"
+        ".pushsection .text.mr_rows_zs565_t1,\"ax\",%progbits\n\t"
+        ".balign 2\n\t"
+        ".global mr_rows_zs565_t1\n\t"
+        ".hidden mr_rows_zs565_t1\n\t"
+        ".type mr_rows_zs565_t1, %function\n\t"
+        ".thumb_func\n"
+        "mr_rows_zs565_t1:\n\t"
+        "push  {r4, r5, r6, r7, lr}\n\t"
+        "mov   r4, r8\n\t"
+        "mov   r5, r9\n\t"
+        "mov   r6, r10\n\t"
+        "mov   r7, r11\n\t"
+        "push  {r4, r5, r6, r7}\n\t"
+        "sub   sp, #32\n\t"
+        "str   r0, [sp]\n\t"
+        "str   r1, [sp, #28]\n\t"
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow pitch zpitch n W1 */
+        "add   r1, sp, #4\n\t"
+        "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
+        "mov   lr, r7\n\t"
+        "adds  r0, #140\n\t"
+        "ldm   r0!, {r1, r2, r3, r4}\n\t" /* gxz gxc[0..2] */
+        "lsls  r3, r3, #8\n\t"
+        "mov   r8, r1\n\t"
+        "mov   r9, r2\n\t"
+        "mov   r10, r3\n\t"
+        "mov   r11, r4\n"
+        ".Lrzs_row:\n\t"
+        "ldr   r0, [sp]\n\t"
+        "ldr   r1, [r0, #20]\n\t" /* lo = L[0].q */
+        "ldr   r2, [r0, #60]\n\t" /* hi = H[0].q */
+        "cmp   r2, lr\n\t"
+        "ble   3f\n\t"
+        "mov   r2, lr\n"
+        "3:\n\t"
+        "cmp   r1, r2\n\t"
+        "bgt   .Lrzs_step\n\t"
+        "adds  r2, #1\n\t"
+        "lsls  r2, r2, #1\n\t" /* 2 (hi' + 1) */
+        "lsls  r1, r1, #1\n\t"
+        "subs  r6, r1, r2\n\t" /* 2 (lo - hi' - 1) < 0 */
+        "ldr   r4, [sp, #4]\n\t"
+        "adds  r4, r4, r2\n\t" /* ce */
+        "ldr   r5, [sp, #8]\n\t"
+        "adds  r5, r5, r2\n\t" /* ze */
+        "adds  r0, #100\n\t"
+        "ldm   r0!, {r1, r2, r3, r7}\n\t" /* zl cl[0..2]: z r g b */
+        "mov   ip, r7\n\t"
+        "lsls  r3, r3, #8\n"
+        "4:\n\t"
+        "ldrh  r7, [r5, r6]\n\t"
+        "lsrs  r0, r1, #14\n\t"
+        "cmp   r0, r7\n\t"
+        "bhs   5f\n\t"
+        "strh  r0, [r5, r6]\n\t"
+        "lsrs  r0, r2, #19\n\t"
+        "lsls  r0, r0, #11\n\t"
+        "lsrs  r7, r3, #26\n\t"
+        "lsls  r7, r7, #5\n\t"
+        "orrs  r0, r0, r7\n\t"
+        "mov   r7, ip\n\t"
+        "lsrs  r7, r7, #19\n\t"
+        "orrs  r0, r0, r7\n\t"
+        "strh  r0, [r4, r6]\n"
+        "5:\n\t"
+        "add   r1, r8\n\t"
+        "add   r2, r9\n\t"
+        "add   r3, r10\n\t"
+        "add   ip, r11\n\t"
+        "adds  r6, r6, #2\n\t"
+        "bne   4b\n"
+        ".Lrzs_step:\n\t"
+        "ldr   r0, [sp]\n\t"
+        MR_RS_T1_EDGES MR_RS_T1_ZC_ST
+        "subs  r0, #36\n\t"
+        "stm   r0!, {r1, r2, r3, r4}\n\t"
+        "b     .Lrzs_next\n\t"
+        MR_RS_T1_CARRY MR_RS_T1_ZC_ST
+        "adds  r0, #4\n\t"
+        "ldm   r0!, {r5, r6}\n\t"
+        "adds  r1, r1, r5\n\t"
+        "adds  r2, r2, r6\n\t"
+        "ldm   r0!, {r5, r6}\n\t"
+        "adds  r3, r3, r5\n\t"
+        "adds  r4, r4, r6\n\t"
+        "subs  r0, #56\n\t"
+        "stm   r0!, {r1, r2, r3, r4}\n"
+        ".Lrzs_next:\n\t"
+        MR_RS_T1_NEXT(".Lrzs_row")
+        "add   sp, #32\n\t"
+        "pop   {r4, r5, r6, r7}\n\t"
+        "mov   r8, r4\n\t"
+        "mov   r9, r5\n\t"
+        "mov   r10, r6\n\t"
+        "mov   r11, r7\n\t"
+        "pop   {r4, r5, r6, r7, pc}\n\t"
+        ".size mr_rows_zs565_t1, . - mr_rows_zs565_t1\n\t"
+        ".popsection\n\t"
+#ifndef __ARM_ASM_SYNTAX_UNIFIED__
+        ".syntax divided\n\t"
+#endif
+        );
+/* The rows of a depth-tested flat affine RGB565 triangle (tri_rows_t,
+ * mode 2) up to its next side switch, as mr_rows_zs565_t1 (the same rp
+ * and frame): each span the stores of MR_ROW_DRAW's span_px (per pixel zz
+ * = z >> 14 against ze[k], unsigned; if below, ze[k] = zz and ce[k] =
+ * c565, the provoking colour's RGB565 value), t stepped by
+ * mr_row_step_z_t1's code. AAPCS: r0 = t, r1 = rp, r2 = c565 (kept in
+ * lr); r4-r7 pushed; the pixel loop in r0 (temporary), r1 z, r3 c565, r4
+ * ce, r5 ze, r6 the byte offset (as there), r7 ze[k]; gxz in ip. */
+void mr_rows_z565_t1(tri_st *t, mr_rows_t1 *rp, uint32_t c565);
+__asm__(".syntax unified\n\t"
+        ".thumb\n\t"
+        ".pushsection .text.mr_rows_z565_t1,\"ax\",%progbits\n\t"
+        ".balign 2\n\t"
+        ".global mr_rows_z565_t1\n\t"
+        ".hidden mr_rows_z565_t1\n\t"
+        ".type mr_rows_z565_t1, %function\n\t"
+        ".thumb_func\n"
+        "mr_rows_z565_t1:\n\t"
+        "push  {r4, r5, r6, r7, lr}\n\t"
+        "sub   sp, #32\n\t"
+        "str   r0, [sp]\n\t"
+        "str   r1, [sp, #28]\n\t"
+        "mov   lr, r2\n\t"
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow pitch zpitch n W1 */
+        "add   r1, sp, #4\n\t"
+        "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
+        "movs  r1, #140\n\t"
+        "ldr   r1, [r0, r1]\n\t" /* gxz */
+        "mov   ip, r1\n"
+        ".Lrz_row:\n\t"
+        "ldr   r0, [sp]\n\t"
+        "ldr   r1, [r0, #20]\n\t" /* lo = L[0].q */
+        "ldr   r2, [r0, #60]\n\t" /* hi = H[0].q */
+        "ldr   r3, [sp, #24]\n\t"
+        "cmp   r2, r3\n\t"
+        "ble   3f\n\t"
+        "movs  r2, r3\n"
+        "3:\n\t"
+        "cmp   r1, r2\n\t"
+        "bgt   .Lrz_step\n\t"
+        "adds  r2, #1\n\t"
+        "lsls  r2, r2, #1\n\t" /* 2 (hi' + 1) */
+        "lsls  r1, r1, #1\n\t"
+        "subs  r6, r1, r2\n\t" /* 2 (lo - hi' - 1) < 0 */
+        "ldr   r4, [sp, #4]\n\t"
+        "adds  r4, r4, r2\n\t" /* ce */
+        "ldr   r5, [sp, #8]\n\t"
+        "adds  r5, r5, r2\n\t" /* ze */
+        "ldr   r1, [r0, #100]\n\t" /* z = zl */
+        "mov   r3, lr\n"
+        "4:\n\t"
+        "ldrh  r7, [r5, r6]\n\t"
+        "lsrs  r0, r1, #14\n\t"
+        "cmp   r0, r7\n\t"
+        "bhs   5f\n\t"
+        "strh  r0, [r5, r6]\n\t"
+        "strh  r3, [r4, r6]\n"
+        "5:\n\t"
+        "add   r1, ip\n\t"
+        "adds  r6, r6, #2\n\t"
+        "bne   4b\n"
+        ".Lrz_step:\n\t"
+        "ldr   r0, [sp]\n\t"
+        MR_RS_T1_EDGES
+        "ldr   r1, [r0, #72]\n\t" /* zl */
+        "ldr   r2, [r0, #92]\n\t" /* stz */
+        "adds  r1, r1, r2\n\t"
+        "str   r1, [r0, #72]\n\t"
+        "b     .Lrz_next\n\t"
+        MR_RS_T1_CARRY
+        "ldr   r1, [r0, #72]\n\t"
+        "ldr   r2, [r0, #92]\n\t"
+        "ldr   r3, [r0, #112]\n\t" /* gxz */
+        "adds  r1, r1, r2\n\t"
+        "adds  r1, r1, r3\n\t"
+        "str   r1, [r0, #72]\n"
+        ".Lrz_next:\n\t"
+        MR_RS_T1_NEXT(".Lrz_row")
+        "add   sp, #32\n\t"
+        "pop   {r4, r5, r6, r7, pc}\n\t"
+        ".size mr_rows_z565_t1, . - mr_rows_z565_t1\n\t"
+        ".popsection\n\t"
+#ifndef __ARM_ASM_SYNTAX_UNIFIED__
+        ".syntax divided\n\t"
+#endif
+        );
+#undef MR_RS_T1_EDGES
+#undef MR_RS_T1_CARRY
+#undef MR_RS_T1_ZCQ_ST
+#undef MR_RS_T1_ZC_ST
+#undef MR_RS_T1_FN
+#undef MR_RS_T1_NEXT
+#endif
+
+/* MR_ROW_LATE: the C row loop steps its edge walks and plane values
+ * after the span, not before it, where the stepped values and the row's
+ * would both be live across the pixel loop (64-bit hosts: -19 K
+ * instructions on the sphere; on Armv6-M with the Thumb-1 pixel loop it
+ * was -25 K, before that loop became the one on t, which steps after the
+ * span too). MR_ROW_DEAD_SKIP: a triangle that ends in the visit skips
+ * the write-back of its state (64-bit hosts, -6 K; with the C pixel loop
+ * on Armv6-M it made fill 8 % slower). */
 #ifndef MR_ROW_LATE
-#define MR_ROW_LATE (MR_LANES64 || MR_ASM_T1)
+#define MR_ROW_LATE MR_LANES64
 #endif
 #ifndef MR_ROW_DEAD_SKIP
 #define MR_ROW_DEAD_SKIP MR_LANES64
@@ -1625,6 +2022,71 @@ static __attribute__((noinline)) void tri_step_one(tri_st *t)
         }                                                                     \
     } while (0)
 
+/* MR_ROW_DRAW(): row y's span(s), pixels lo .. min(hi, W1) with the
+ * plane values z, q0, c0s..c2s at (lo, y) (a macro on the locals of
+ * tri_rows_t's row loops, like MR_ROW_STEP). */
+#define MR_ROW_DRAW()                                                         \
+    do {                                                                      \
+        /* no lo < 0 clamp: a pixel x of a non-empty span has its centre      \
+         * in the closed triangle, 16 x + 8 >= min x_q4 >= 0, so x >= 0;      \
+         * an empty span (lo > hi) stays empty after the hi clamp */          \
+        if (hi > W1) hi = W1;                                                 \
+        if (lo <= hi) {                                                       \
+            if (!persp) {                                                     \
+                if (smooth)                                                   \
+                    row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y,\
+                             z, gxz, c0s, c1s, c2s, gxc0, gxc1, gxc2);        \
+                else                                                          \
+                    row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y,\
+                             z, gxz, pr, pg, pb, 0, 0, 0);                    \
+            } else {                                                          \
+                /* Perspective: exact colour at segment ends, linear inside.  \
+                 * The q and c*q values at covered pixels lie within 2^31     \
+                 * (vertex values < 2^30 plus gradient rounding), so their    \
+                 * 32-bit sums are the exact plane values. */                 \
+                int32_t q = (int32_t)q0;                                      \
+                if (q < 1) q = 1;                                             \
+                int32_t c0, c1, c2;                                           \
+                PERSP_RGB(c0, c1, c2, q, c0s, c1s, c2s);                      \
+                int32_t dr = 0, dg = 0, db = 0;                               \
+                if (hi - lo < MR_PERSP_SEGMENT_PX) {                          \
+                    /* one segment (the loop below, unrolled) */              \
+                    int32_t n = hi - lo;                                      \
+                    if (n > 0) { /* n < MR_PERSP_SEGMENT_PX */                \
+                        int32_t e0, e1, e2;                                   \
+                        PERSP_END((uint32_t)n, n);                            \
+                    }                                                         \
+                    row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y, z, \
+                             gxz, (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,   \
+                             (uint32_t)dr, (uint32_t)dg, (uint32_t)db);       \
+                } else {                                                      \
+                    uint32_t zs = z;                                          \
+                    for (int32_t x = lo;;) {                                  \
+                        int32_t xe = x + MR_PERSP_SEGMENT_PX;                 \
+                        int last = xe > hi;                                   \
+                        if (last)                                             \
+                            xe = hi;                                          \
+                        int32_t n = xe - x;                                   \
+                        int32_t e0, e1, e2;                                   \
+                        PERSP_END((uint32_t)(xe - lo), n);                    \
+                        row_span(fmt, ztest, 1, fn, &s, crow, zrow, x,        \
+                                 last ? xe : xe - 1, y, zs, gxz,              \
+                                 (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,    \
+                                 (uint32_t)dr, (uint32_t)dg, (uint32_t)db);   \
+                        if (last)                                             \
+                            break;                                            \
+                        zs += gxz * (uint32_t)n;                              \
+                        c0 = e0;                                              \
+                        c1 = e1;                                              \
+                        c2 = e2;                                              \
+                        x = xe;                                               \
+                    }                                                         \
+                }                                                             \
+            }                                                                 \
+        }                                                                     \
+    } while (0)
+
+#if !MR_ASM_T1
 /* Draws rows t->next_row .. min(t->row1, rb->row_hi - 1) and leaves t at
  * the row after them. Instanced by pixel format (fmt >= 0: the span is
  * inlined; fmt < 0: through fn), depth test, smooth colour and
@@ -1710,62 +2172,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
          * values and the next row's are not both live across it) */
         if (!MR_ROW_LATE)
             MR_ROW_STEP();
-        /* no lo < 0 clamp: a pixel x of a non-empty span has its centre
-         * in the closed triangle, 16 x + 8 >= min x_q4 >= 0, so x >= 0;
-         * an empty span (lo > hi) stays empty after the hi clamp */
-        if (hi > W1) hi = W1;
-        if (lo <= hi) {
-            if (!persp) {
-                if (smooth)
-                    row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y, z, gxz, c0s,
-                             c1s, c2s, gxc0, gxc1, gxc2);
-                else
-                    row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y, z, gxz, pr,
-                             pg, pb, 0, 0, 0);
-            } else {
-                /* Perspective: exact colour at segment ends, linear inside.
-                 * The q and c*q values at covered pixels lie within 2^31
-                 * (vertex values < 2^30 plus gradient rounding), so their
-                 * 32-bit sums are the exact plane values. */
-                int32_t q = (int32_t)q0;
-                if (q < 1) q = 1;
-                int32_t c0, c1, c2;
-                PERSP_RGB(c0, c1, c2, q, c0s, c1s, c2s);
-                int32_t dr = 0, dg = 0, db = 0;
-                if (hi - lo < MR_PERSP_SEGMENT_PX) {
-                    /* one segment (the loop below, unrolled) */
-                    int32_t n = hi - lo;
-                    if (n > 0) { /* n < MR_PERSP_SEGMENT_PX */
-                        int32_t e0, e1, e2;
-                        PERSP_END((uint32_t)n, n);
-                    }
-                    row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y, z, gxz,
-                             (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr,
-                             (uint32_t)dg, (uint32_t)db);
-                } else {
-                    uint32_t zs = z;
-                    for (int32_t x = lo;;) {
-                        int32_t xe = x + MR_PERSP_SEGMENT_PX;
-                        int last = xe > hi;
-                        if (last)
-                            xe = hi;
-                        int32_t n = xe - x;
-                        int32_t e0, e1, e2;
-                        PERSP_END((uint32_t)(xe - lo), n);
-                        row_span(fmt, ztest, 1, fn, &s, crow, zrow, x, last ? xe : xe - 1, y,
-                                 zs, gxz, (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,
-                                 (uint32_t)dr, (uint32_t)dg, (uint32_t)db);
-                        if (last)
-                            break;
-                        zs += gxz * (uint32_t)n;
-                        c0 = e0;
-                        c1 = e1;
-                        c2 = e2;
-                        x = xe;
-                    }
-                }
-            }
-        }
+        MR_ROW_DRAW();
         if (MR_ROW_LATE)
             MR_ROW_STEP();
         crow += pitch;
@@ -1802,6 +2209,81 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         t->hsw = -1;
     }
 }
+
+#else
+/* Armv6-M (MR_ASM_T1): tri_rows_t's loop on t itself. The walk and plane
+ * values are read from t per row and stepped there by the Thumb-1 row
+ * steps (mr_row_step_*_t1, the same integers as MR_ROW_STEP), the side
+ * switches by tri_switch (the loop's switch on t): no copy into locals
+ * and back, and the loop's other values get the registers. Drawn rows
+ * and the state left in t as by the C loop (which also takes MR_ASM_T1 =
+ * 0 builds: -Os, -O0, other compilers). */
+static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr_rband *rb,
+                                                             const int fmt, const int ztest,
+                                                             const int smooth,
+                                                             const int persp, span_fn fn)
+{
+    const int row0 = t->next_row;
+    int row1 = t->row1;
+    if (row1 > rb->row_hi - 1)
+        row1 = rb->row_hi - 1;
+    int nsw = next_switch(t->lsw, t->hsw); /* one compare per row for both */
+    span s;
+    s.dith = (t->rflags & MR_RF_DITHER) != 0;
+    const uint32_t pr = (uint32_t)t->pr, pg = (uint32_t)t->pg, pb = (uint32_t)t->pb;
+    const int32_t W1 = (int32_t)rb->width - 1;
+    const uint32_t gxz = t->gxz, gxq = t->gxq;
+    const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
+    const uint32_t pitch = rb->pitch, zpitch = rb->width;
+    uint32_t band_row = (uint32_t)(row0 - rb->y0);
+    uint8_t *crow = rb->color + band_row * pitch;
+    mr_z16_t *zrow = 0;
+    if (fmt < 0 ? rb->depth != 0 : ztest)
+        zrow = rb->depth + band_row * zpitch;
+
+    if (fmt == MR_FMT_RGB565 && ztest && !persp) {
+        /* one call per run of rows ys .. ye - 1 without a switch (ye: the
+         * next switch row, or row1 + 1 when none is left in the visit) */
+        mr_rows_t1 rp = {crow, zrow, pitch, zpitch * (uint32_t)sizeof(mr_z16_t), 0, W1};
+        for (int ys = row0; ys <= row1;) {
+            if (ys == nsw) {
+                tri_switch(t, ys);
+                nsw = next_switch(t->lsw, t->hsw);
+            }
+            const int ye = nsw > ys && nsw <= row1 ? nsw : row1 + 1;
+            rp.n = ye - ys;
+            if (smooth)
+                mr_rows_zs565_t1(t, &rp);
+            else
+                mr_rows_z565_t1(t, &rp, ((pr >> 8) & 0xF800u) | ((pg >> 13) & 0x7E0u) | (pb >> 19));
+            ys = ye;
+        }
+        t->next_row = (int16_t)(row1 + 1);
+        return;
+    }
+    for (int y = row0; y <= row1; y++) {
+        if (y == nsw) { /* a side switches to its second edge here */
+            tri_switch(t, y);
+            nsw = next_switch(t->lsw, t->hsw);
+        }
+        const int32_t lo = t->L[0].q;
+        int32_t hi = t->H[0].q;
+        /* the plane values at (lo, y) */
+        const uint32_t z = t->zl, q0 = t->ql, c0s = t->cl[0], c1s = t->cl[1], c2s = t->cl[2];
+        MR_ROW_DRAW();
+        if (persp)
+            mr_row_step_zcq_t1(t);
+        else if (smooth)
+            mr_row_step_zc_t1(t);
+        else
+            mr_row_step_z_t1(t);
+        crow += pitch;
+        if (fmt < 0 ? zrow != 0 : ztest)
+            zrow += zpitch;
+    }
+    t->next_row = (int16_t)(row1 + 1);
+}
+#endif
 
 #undef MR_ROW_STEP
 
