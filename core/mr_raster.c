@@ -549,6 +549,114 @@ static inline __attribute__((always_inline)) void span565_zs_t1(
 }
 #endif
 
+#if MR_LANES64
+/* The smooth RGB565 pixel loop of 64-bit hosts (span_px, row1_px): z, r,
+ * g, b in two registers, "z lanes", each stepped per pixel by one add,
+ * the second by add with carry:
+ *   y = (z mod 2^14) 2^50 + r 2^24 + g,   x = b 2^21 + zz,  zz = z >> 14,
+ * bits 48, 49 of y and 16..20 of x zero. Ranges: at every pixel drawn
+ * z < 2^30 and the colours are below 2^24 (see plane; perspective colours
+ * lie between their segment ends in [0, 2^24)), and the int32 step of
+ * each value (sign-extended) is the true difference between two pixels
+ * of a span, all of which are drawn (the one value congruent to it mod
+ * 2^32 in [-2^31, 2^31): differences of values in [0, 2^30)).
+ * Steps: dz = di 2^14 + df (di = dz >> 14 arithmetic, df = dz mod 2^14),
+ *   dy = df 2^50 + dr 2^24 + dg (an integer in (-2^49, 2^64), kept mod
+ *   2^64), dx = db 2^21 + di - f (mod 2^64), f = 1 when dy < 0, else 0.
+ * One step: y + dy as integers is (frac + df) 2^50 + L with L = (r + dr)
+ * 2^24 + (g + dg) in [0, 2^48) at the next pixel (both colours in
+ * [0, 2^24)), so y becomes frac' 2^50 + L, frac' = (frac + df) mod 2^14,
+ * the next pixel's y, and the add's carry is c, the carry of frac + df
+ * (the sum reaches 2^64 exactly when frac + df >= 2^14), except when dy
+ * < 0 (so df = 0 and c = 0): then the add of dy + 2^64 always carries, 1
+ * = c + f. x + dx + carry is then b' 2^21 + zz + di + c as integers, zz +
+ * di + c the next depth in [0, 2^16), b' = b + db in [0, 2^24): the next
+ * pixel's x. (After the last pixel the lanes are not used.)
+ * Pixel: m = y & my, my = r bits 19..23 (43..47) | g bits 18..23 (18..23),
+ * times 2^27 + 2^14 + 2^8 (mod 2^64) has g's copies at 45..50, 32..37 and
+ * 26..31 and r's at 57..61 and 51..55 (the third above 63): disjoint, no
+ * carries, bits 40..44 zero. Or-ed with x (b bits 19..23 at 40..44, zero
+ * above 44), bits 40..55 are r5 g6 b5, store_px's RGB565 value (the 16-bit
+ * store drops the bits above). The depth is x's low 16 bits. (The 2^14
+ * term has no use but to make the multiplier dear enough that the
+ * compiler keeps the multiply.) */
+static inline uint64_t zl_y(uint32_t z, uint32_t r, uint32_t g)
+{
+    return ((uint64_t)z << 50) | ((uint64_t)r << 24) | g;
+}
+
+static inline uint64_t zl_x(uint32_t z, uint32_t b)
+{
+    return ((uint64_t)b << 21) | (z >> 14);
+}
+
+static inline uint64_t zl_dy(uint32_t dz, uint32_t dr, uint32_t dg)
+{
+    return ((uint64_t)dz << 50) + ((uint64_t)(int64_t)(int32_t)dr << 24) +
+           (uint64_t)(int64_t)(int32_t)dg;
+}
+
+/* dx from dz, db and dy = zl_dy(dz, dr, dg): |dr 2^24 + dg| < 2^49 and
+ * df 2^50 <= 2^64 - 2^50, so the integer dy lies in (-2^49, 2^64 - 2^49)
+ * and is negative exactly when dy mod 2^64 > 2^64 - 2^49 (f) */
+static inline uint64_t zl_dx(uint32_t dz, uint32_t db, uint64_t dy)
+{
+    return ((uint64_t)(int64_t)(int32_t)db << 21) + (uint64_t)(int64_t)((int32_t)dz >> 14) -
+           (dy > ~(uint64_t)0 - ((uint64_t)1 << 49));
+}
+
+/* Pixels ce[k] (and ze[k] with ztest), k = n .. -1 (n < 0), from the z
+ * lanes y, x stepped by dy, dx; my the mask (opaque to the optimizer, so
+ * that it stays in a register). Two pixels per step after an odd one. */
+static inline __attribute__((always_inline)) void px565_zl(uint16_t *ce, mr_z16_t *ze,
+                                                           intptr_t i, uint64_t y, uint64_t dy,
+                                                           uint64_t x, uint64_t dx, uint64_t my,
+                                                           const int ztest)
+{
+#define MR_PX565_ZL(I)                                                              \
+    do {                                                                            \
+        const uint16_t px_ = (uint16_t)((((y & my) * 0x8004100u) | x) >> 40);       \
+        if (!ztest) {                                                               \
+            ce[I] = px_;                                                            \
+        } else if ((mr_z16_t)x < ze[I]) {                                           \
+            ze[I] = (mr_z16_t)x;                                                    \
+            ce[I] = px_;                                                            \
+        }                                                                           \
+    } while (0)
+#if defined(__x86_64__)
+    /* add, adc (GCC would otherwise rebuild the carry by a compare) */
+#define MR_PX565_ZL_STEP()                                                          \
+    __asm__("add %[dy], %[y]\n\tadc %[dx], %[x]"                                    \
+            : [y] "+r"(y), [x] "+r"(x)                                              \
+            : [dy] "rm"(dy), [dx] "rm"(dx)                                          \
+            : "cc")
+#else
+#define MR_PX565_ZL_STEP()                                                          \
+    do {                                                                            \
+        const uint64_t s_ = y + dy;                                                 \
+        x += dx + (s_ < dy);                                                        \
+        y = s_;                                                                     \
+    } while (0)
+#endif
+    if (i & 1) {
+        /* opaque: the loop's first load is not hoisted above the test */
+        __asm__("" : "+r"(i));
+        MR_PX565_ZL(i);
+        if (++i == 0)
+            return;
+        MR_PX565_ZL_STEP();
+    }
+    do {
+        MR_PX565_ZL(i);
+        MR_PX565_ZL_STEP();
+        MR_PX565_ZL(i + 1);
+        MR_PX565_ZL_STEP();
+    } while ((i += 2) != 0);
+#undef MR_PX565_ZL
+#undef MR_PX565_ZL_STEP
+}
+#endif
+
 /* One span: pixels x0..x1 of a row, z and colours from their values at x0
  * stepped by dz and dr, dg, db (in uint32, wrapping, as the int32 fields
  * of a span always did). Arguments, not a struct: the row loops inline it
@@ -572,54 +680,13 @@ static inline __attribute__((always_inline)) void span_px(
         (void)y;
 #if MR_LANES64
         if (smooth) {
-            /* r above g in one 64-bit register (32-bit lanes), b alone
-             * as b 2^21, z alone.
-             * Lanes: the low lane g holds the exact plane value of each
-             * pixel drawn (colours in [0, 2^24): see plane; perspective
-             * colours lie between their segment ends in [0, 2^24)), and
-             * from such a value plus the sign-extended step the next
-             * pixel's value (congruent mod 2^32, in the same range) is
-             * reached without a carry or borrow: the sum lies in
-             * [-2^31, 2^31 + 2^24), where only one value is congruent.
-             * So the high lane r steps exactly as the 32-bit r did (a
-             * carry after the last pixel is never used).
-             * b: two pixels of a span are both covered, so the true
-             * difference of their b lies in (-2^24, 2^24) and is the
-             * sign-extended 32-bit step (the one value congruent to it
-             * mod 2^32 in [-2^31, 2^31)): bs is b 2^21 exactly, below
-             * 2^45, at every pixel drawn.
-             * Pixel: with m = rg & (r bits 19..23 | g bits 18..23),
-             * m (2^27 + 2^13 + 1) mod 2^64 is the sum of r's five bits at
-             * 51..55, g's six at 45..50, 31..36 and 18..23 (r's other
-             * copies are shifted out): disjoint, so no carries, and bits
-             * 40..44 are 0. Or-ed with bs (b bits 19..23 at 40..44, zero
-             * above 44), bits 40..55 are r5 g6 b5, store_px's RGB565
-             * value: one multiply instead of two shifts and masks. (The
-             * 2^13 term has no use but to make the multiplier dear enough
-             * that the compiler keeps the multiply; the mask is hidden
-             * from it so that it stays in a register, not rebuilt every
-             * pixel.) */
-            uint64_t rg = ((uint64_t)r << 32) | g;
-            const uint64_t drg = ((uint64_t)dr << 32) + (uint64_t)(int64_t)(int32_t)dg;
-            uint64_t bs = (uint64_t)b << 21;
-            const uint64_t dbs = (uint64_t)(int64_t)(int32_t)db << 21;
-            uint64_t mrg = ((uint64_t)0x1Fu << 51) | ((uint64_t)0x3Fu << 18);
-            __asm__("" : "+r"(mrg));
-            do {
-                if (ztest) {
-                    /* z < 2^30 (plane): the depth is the truncation */
-                    const mr_z16_t zz = (mr_z16_t)(z >> 14);
-                    if (zz < ze[i]) {
-                        ze[i] = zz;
-                        ce[i] = (uint16_t)((((rg & mrg) * 0x8002001u) | bs) >> 40);
-                    }
-                } else {
-                    ce[i] = (uint16_t)((((rg & mrg) * 0x8002001u) | bs) >> 40);
-                }
-                z += dz;
-                rg += drg;
-                bs += dbs;
-            } while (++i != 0);
+            /* z lanes (px565_zl); without a depth test z is not used */
+            if (!ztest)
+                z = dz = 0;
+            uint64_t my = ((uint64_t)0x1Fu << 43) | ((uint64_t)0x3Fu << 18);
+            __asm__("" : "+r"(my));
+            const uint64_t dy = zl_dy(dz, dr, dg);
+            px565_zl(ce, ze, i, zl_y(z, r, g), dy, zl_x(z, b), zl_dx(dz, db, dy), my, ztest);
             return;
         }
 #endif
@@ -1202,10 +1269,10 @@ typedef struct tri_st {
     int32_t pr, pg, pb;           /* provoking colour, Q.16 */
 #if MR_ROWS_ONE && MR_LANES64
     /* the steps of the one-row pixel loop (row1_px) of an affine smooth
-     * triangle, lanes(gxc[0], gxc[1]) and dbs_of(gxc[2]) as low and high
+     * triangle, its z lanes' zl_dy and zl_dx of gxz, gxc as low and high
      * words (4-byte fields: the entry size stays one multiply): made for
      * mr_raster_walk's hits (walk_miss) */
-    uint32_t lrg[2], lbs[2];
+    uint32_t zdy[2], zdx[2];
 #endif
 } tri_st;
 
@@ -2322,66 +2389,32 @@ static inline row1b row1_of(const mr_rband *rb, int y)
 }
 
 #if MR_LANES64
-/* Two 32-bit plane values in one 64-bit register: hi above lo; the step
- * of such a pair is (dhi << 32) + dlo, dlo sign-extended (row1_px). */
-static inline uint64_t lanes(uint32_t hi, uint32_t lo)
-{
-    return ((uint64_t)hi << 32) + (uint64_t)(int64_t)(int32_t)lo;
-}
-
+/* a 64-bit value cached as low and high words (tri_st zdy, zdx) */
 static inline uint64_t lanes_of(const uint32_t w[2])
 {
     return ((uint64_t)w[1] << 32) | w[0];
 }
 
 /* The one-row smooth RGB565 pixel loop, pixels x0..x1 (x0 <= x1) of the
- * colour row crow and depth row zrow, with span_px's lanes and packing:
- * z alone (stepped by dz), r above g (rg, stepped by drg = lanes(dr,
- * dg)), b alone as b 2^21 (bs, stepped by dbs = the sign-extended db
- * times 2^21). span_px's MR_LANES64 comment has the proof: every lane
- * holds the exact plane value at each pixel drawn, and the pixel is bits
- * 40..55 of ((rg & mask) (2^27 + 2^13 + 1)) | bs. */
+ * colour row crow and depth row zrow: px565_zl on the z lanes y, x and
+ * their steps dy, dx (zl_y, zl_x, zl_dy, zl_dx of the plane values at x0
+ * and their x steps; the depth plane is set up for every triangle, so
+ * its range holds without a depth test too). */
 static inline __attribute__((always_inline)) void row1_px(uint8_t *crow, mr_z16_t *zrow,
-                                                         int32_t x0, int32_t x1, uint32_t z,
-                                                         uint32_t dz, uint64_t rg,
-                                                         uint64_t drg, uint64_t bs,
-                                                         uint64_t dbs, const int ztest)
+                                                         int32_t x0, int32_t x1, uint64_t y,
+                                                         uint64_t dy, uint64_t x, uint64_t dx,
+                                                         const int ztest)
 {
     /* one negative index for both rows: i runs from x0 - x1 - 1 to -1 */
     uint16_t *ce = (uint16_t *)(void *)crow + x1 + 1;
     mr_z16_t *ze = ztest ? zrow + x1 + 1 : zrow;
     intptr_t i = (intptr_t)x0 - x1 - 1;
-    uint64_t mrg = ((uint64_t)0x1Fu << 51) | ((uint64_t)0x3Fu << 18);
+    uint64_t my = ((uint64_t)0x1Fu << 43) | ((uint64_t)0x3Fu << 18);
     /* opaque to the optimizer: it keeps the index i (one add and the
      * branch per pixel) instead of a pointer and an end compare, and the
      * mask in a register */
-    __asm__("" : "+r"(ce), "+r"(ze), "+r"(mrg));
-    do {
-        const uint16_t px = (uint16_t)((((rg & mrg) * 0x8002001u) | bs) >> 40);
-        if (ztest) {
-            const mr_z16_t zz = (mr_z16_t)(z >> 14); /* z < 2^30 */
-            if (zz < ze[i]) {
-                ze[i] = zz;
-                ce[i] = px;
-            }
-        } else {
-            ce[i] = px;
-        }
-        z += dz;
-        rg += drg;
-        bs += dbs;
-    } while (++i != 0);
-}
-
-/* b 2^21 and its step (row1_px) */
-static inline uint64_t bs_of(uint32_t b)
-{
-    return (uint64_t)b << 21;
-}
-
-static inline uint64_t dbs_of(uint32_t db)
-{
-    return (uint64_t)(int64_t)(int32_t)db << 21;
+    __asm__("" : "+r"(ce), "+r"(ze), "+r"(my));
+    px565_zl(ce, ze, i, y, dy, x, dx, my, ztest);
 }
 #endif
 
@@ -2496,9 +2529,9 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
     if (!persp) {
         if (smooth) {
 #if MR_LANES64
-            row1_px(crow, zrow, lo, hi, z, gxz, ((uint64_t)c0s << 32) | c1s,
-                    bw != 0 ? lanes_of(t->lrg) : lanes(t->gxc[0], t->gxc[1]), bs_of(c2s),
-                    bw != 0 ? lanes_of(t->lbs) : dbs_of(t->gxc[2]), ztest);
+            const uint64_t dy = bw != 0 ? lanes_of(t->zdy) : zl_dy(gxz, t->gxc[0], t->gxc[1]);
+            row1_px(crow, zrow, lo, hi, zl_y(z, c0s, c1s), dy, zl_x(z, c2s),
+                    bw != 0 ? lanes_of(t->zdx) : zl_dx(gxz, t->gxc[2], dy), ztest);
 #else
             span_px(MR_FMT_RGB565, ztest, 1, crow, zrow, lo, hi, z, gxz, c0s, c1s, c2s,
                     t->gxc[0], t->gxc[1], t->gxc[2], 0, y);
@@ -2526,9 +2559,9 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
             PERSP_END((uint32_t)n, n);
         }
 #if MR_LANES64
-        row1_px(crow, zrow, lo, hi, z, gxz, ((uint64_t)(uint32_t)c0 << 32) | (uint32_t)c1,
-                lanes((uint32_t)dr, (uint32_t)dg), bs_of((uint32_t)c2), dbs_of((uint32_t)db),
-                ztest);
+        const uint64_t dy = zl_dy(gxz, (uint32_t)dr, (uint32_t)dg);
+        row1_px(crow, zrow, lo, hi, zl_y(z, (uint32_t)c0, (uint32_t)c1), dy,
+                zl_x(z, (uint32_t)c2), zl_dx(gxz, (uint32_t)db, dy), ztest);
 #else
         span_px(MR_FMT_RGB565, ztest, 1, crow, zrow, lo, hi, z, gxz, (uint32_t)c0,
                 (uint32_t)c1, (uint32_t)c2, (uint32_t)dr, (uint32_t)dg, (uint32_t)db, 0, y);
@@ -2723,11 +2756,12 @@ void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
  * walk draws all of its triangles) */
 static inline void walk_lanes(tri_st *t)
 {
-    uint64_t rg = lanes(t->gxc[0], t->gxc[1]), bs = dbs_of(t->gxc[2]);
-    t->lrg[0] = (uint32_t)rg;
-    t->lrg[1] = (uint32_t)(rg >> 32);
-    t->lbs[0] = (uint32_t)bs;
-    t->lbs[1] = (uint32_t)(bs >> 32);
+    const uint64_t dy = zl_dy(t->gxz, t->gxc[0], t->gxc[1]);
+    const uint64_t dx = zl_dx(t->gxz, t->gxc[2], dy);
+    t->zdy[0] = (uint32_t)dy;
+    t->zdy[1] = (uint32_t)(dy >> 32);
+    t->zdx[0] = (uint32_t)dx;
+    t->zdx[1] = (uint32_t)(dx >> 32);
 }
 #endif
 
