@@ -462,8 +462,10 @@ struct mr_ctx {
     uint16_t live_n, live_v;     /**< prim_live entries; first row byte not started */
     void *tc_mem;                /**< the pass's triangle setup cache */
     uint32_t tc_n;               /**< its entries */
+    uintptr_t clear_w565;        /**< clear_rgb's RGB565 word (mr_raster_clear_word) */
     uint8_t clear_rgb[3];        /**< frame_clear as 8-bit RGB */
     uint8_t walk;                /**< the pass's bands use mr_raster_walk (mr_frame.c) */
+    uint8_t rows_sh;             /**< the pass's row byte shift (mr_frame.c rows_shift) */
 #if MR_CFG_RAYCAST
     mr_ray_state ray;            /**< mr_ray.c; reset at each pass start */
 #endif

@@ -499,6 +499,7 @@ static int run_pass(mr_ctx *ctx, int y0, int y1)
 #endif
     ctx->pass_y0 = (int16_t)y0;
     ctx->pass_y1 = (int16_t)y1;
+    ctx->rows_sh = (uint8_t)rows_shift(ctx);
     mr_bin_reset(ctx);
     mr_geom_begin_pass(ctx);
 #if MR_CFG_RAYCAST
@@ -668,9 +669,8 @@ static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
     const uint8_t *const rows = ctx->prim_rows;
     mr_bvert *const bv = (mr_bvert *)ctx->tgt.bin;
     const uint8_t *const bend = (const uint8_t *)ctx->tgt.bin + ctx->bin_bytes;
-    uint16_t g = ctx->grp_size;
     /* the band's rows as the per-primitive row bytes (index_groups) */
-    int sh = rows_shift(ctx);
+    const int sh = ctx->rows_sh;
     unsigned blo = (unsigned)(rb.row_lo - ctx->pass_y0) >> sh;
     unsigned bhi = (unsigned)(rb.row_hi - 1 - ctx->pass_y0) >> sh;
     /* The bands of a pass go down (row_lo >= the last row_hi), so a group
@@ -723,6 +723,7 @@ static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
         ctx->grp_next = 0;
         ctx->grp_nlive = 0;
     }
+    const uint16_t g = ctx->grp_size;
     uint8_t *live = ctx->grp_live;
     unsigned nlive = ctx->grp_nlive;
     while (ctx->grp_next < ctx->grp_count &&
@@ -766,6 +767,7 @@ int mr_frame_begin(mr_ctx *ctx, mr_draw_fn draw, void *draw_user)
         ctx->frame_clear[i] = ctx->st.clear_color[i];
         ctx->clear_rgb[i] = q16_to_u8(ctx->st.clear_color[i]);
     }
+    ctx->clear_w565 = mr_raster_clear_word(ctx->clear_rgb);
     ctx->frame_enables = ctx->st.enables;
 #if MR_CFG_STATE_SNAPSHOT
     snap_take(ctx);
@@ -780,6 +782,20 @@ int mr_frame_begin(mr_ctx *ctx, mr_draw_fn draw, void *draw_user)
 #if MR_CFG_AA
     mr_aa_frame_begin(ctx); /* mr_aa.c: the sample frame into ctx->tgt */
 #endif
+    /* the fields of every band of the frame (mr_next_band sets the rest) */
+    const mr_target *ot = &ctx->tgt;
+#if MR_CFG_AA
+    if (ctx->aa.active)
+        ot = &ctx->aa.out;
+#endif
+    mr_band *b = &ctx->band;
+    b->x = 0;
+    b->width_px = ot->width_px;
+    /* MR_FMT_ROW_BYTES, the 2-byte formats (RGB565, RGB565_BE) first */
+    b->pitch_bytes = ot->format <= MR_FMT_RGB565_BE ? 2u * (uint32_t)ot->width_px
+                                                    : MR_FMT_ROW_BYTES(ot->format, ot->width_px);
+    b->format = ot->format;
+    b->reserved = 0;
     return MR_OK;
 }
 
@@ -800,7 +816,7 @@ static void draw_rows(mr_ctx *ctx, mr_rband *rb, int y0, int y1)
     {
         /* The clear colour is GL state of the frame start. */
         rb->flags = frame_dither_flag(ctx);
-        mr_raster_clear(rb, ctx->clear_rgb);
+        mr_raster_clear(rb, ctx->clear_rgb, ctx->clear_w565);
         rb->flags = 0;
     }
     for (int y = y0; y < y1;) {
@@ -859,12 +875,11 @@ const mr_band *mr_next_band(mr_ctx *ctx)
     if (y1 > ot->height_px)
         y1 = ot->height_px;
     uint8_t buf = ctx->cur_buf;
+    mr_band *b = &ctx->band; /* x, width, pitch, format: mr_frame_begin */
     mr_rband rb;
     rb.color = (uint8_t *)ot->color[buf];
     rb.depth = ot->depth;
-    /* MR_FMT_ROW_BYTES, the 2-byte formats (RGB565, RGB565_BE) first */
-    rb.pitch = ot->format <= MR_FMT_RGB565_BE ? 2u * (uint32_t)ot->width_px
-                                              : MR_FMT_ROW_BYTES(ot->format, ot->width_px);
+    rb.pitch = b->pitch_bytes;
     rb.width = ot->width_px;
     rb.y0 = (int16_t)y0;
     rb.format = ot->format;
@@ -877,16 +892,10 @@ const mr_band *mr_next_band(mr_ctx *ctx)
     else
 #endif
         draw_rows(ctx, &rb, y0, y1);
-    mr_band *b = &ctx->band;
-    b->x = 0;
     b->y = (uint16_t)y0;
-    b->width_px = ot->width_px;
     b->height_px = (uint16_t)(y1 - y0);
-    b->pitch_bytes = rb.pitch;
-    b->format = ot->format;
     b->buffer_index = buf;
     b->last = (uint8_t)(y1 >= ot->height_px);
-    b->reserved = 0;
     b->pixels = rb.color;
     ctx->band_y = (int16_t)y1;
     /* (buf + 1) % color_count without the division: buf < color_count

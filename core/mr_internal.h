@@ -1104,8 +1104,12 @@ void mr_line_rows(mr_ctx *ctx, const mr_bprim *p, int *r0, int *r1);
 /* Store one pixel (format packing and dither included), no depth test. */
 void mr_raster_put(const mr_rband *rb, int x, int y, uint8_t r, uint8_t g,
                    uint8_t b);
-/* Fill rows [row_lo,row_hi) with the clear colour and depth 65535. */
-void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3]);
+/* Fill rows [row_lo,row_hi) with the clear colour rgb and depth 65535;
+ * w565 = mr_raster_clear_word(rgb), made once per frame. */
+void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3], uintptr_t w565);
+/* The RGB565 pixel of rgb (as store_px packs it, never dithered) in
+ * every 16-bit lane of a word: the RGB565 clear's word pattern. */
+uintptr_t mr_raster_clear_word(const uint8_t rgb[3]);
 
 #if MR_CFG_PHONG
 /* Phong triangles (mr_phong.c). Bin layout: under a state record with

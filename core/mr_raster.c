@@ -356,6 +356,14 @@ static void fill_pattern(uint8_t *p, uint32_t bytes, const uint8_t *pat, uint32_
     }
 }
 
+/* made once per frame (mr_frame_begin): not per band (1-row bands: ~18
+ * x86 instructions per clear) */
+uintptr_t mr_raster_clear_word(const uint8_t rgb[3])
+{
+    uint32_t v = ((rgb[0] & 0xF8u) << 8) | ((rgb[1] & 0xFCu) << 3) | (rgb[2] >> 3);
+    return (mr_word)v * (~(mr_word)0 / 0xFFFFu);
+}
+
 /* MR_CLEAR_SPLIT (64-bit hosts): mr_raster_clear is the RGB565 word path
  * with a depth buffer alone, without a stack frame, and tail-calls
  * clear_other for every other case (a 1-row band's clear: ~195 -> ~163
@@ -363,9 +371,10 @@ static void fill_pattern(uint8_t *p, uint32_t bytes, const uint8_t *pat, uint32_
  * before. */
 #if MR_LANES64 && (MR_CFG_FORMATS & MR_FMTBIT_RGB565) && !defined(__OPTIMIZE_SIZE__)
 #define MR_CLEAR_SPLIT 1
-static __attribute__((noinline)) void clear_other(const mr_rband *rb, const uint8_t rgb[3]);
+static __attribute__((noinline)) void clear_other(const mr_rband *rb, const uint8_t rgb[3],
+                                                  uintptr_t w565);
 
-void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
+void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3], uintptr_t w565)
 {
     /* clear_other's word path with a depth buffer, the same conditions
      * and stores: RGB565 over whole, aligned words of contiguous rows,
@@ -377,21 +386,22 @@ void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
         mr_z16_t *const z0 = rb->depth + off * w;
         if (rb->pitch == 2u * w && bytes % MR_WORD_BYTES == 0 &&
             (((uintptr_t)row0 | (uintptr_t)z0) % MR_WORD_BYTES) == 0) {
-            uint32_t v = ((rgb[0] & 0xF8u) << 8) | ((rgb[1] & 0xFCu) << 3) | (rgb[2] >> 3);
             fill_words2((mr_word *)(void *)row0, (mr_word *)(void *)z0, bytes / MR_WORD_BYTES,
-                        (mr_word)v * (~(mr_word)0 / 0xFFFFu), ~(mr_word)0);
+                        w565, ~(mr_word)0);
             return;
         }
     }
-    clear_other(rb, rgb);
+    clear_other(rb, rgb, w565);
 }
 
-static __attribute__((noinline)) void clear_other(const mr_rband *rb, const uint8_t rgb[3])
+static __attribute__((noinline)) void clear_other(const mr_rband *rb, const uint8_t rgb[3],
+                                                  uintptr_t w565)
 #else
 #define MR_CLEAR_SPLIT 0
-void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
+void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3], uintptr_t w565)
 #endif
 {
+    (void)w565; /* unused without the RGB565 word path */
     int w = rb->width;
     if (rb->row_hi <= rb->row_lo)
         return;
@@ -409,8 +419,7 @@ void mr_raster_clear(const mr_rband *rb, const uint8_t rgb[3])
         if (rb->format == MR_FMT_RGB565 && rb->pitch == 2u * (uint32_t)w &&
             bytes % MR_WORD_BYTES == 0 && ((uintptr_t)row0 % MR_WORD_BYTES) == 0 &&
             (rb->depth == NULL || ((uintptr_t)z0 % MR_WORD_BYTES) == 0)) {
-            uint32_t v = ((rgb[0] & 0xF8u) << 8) | ((rgb[1] & 0xFCu) << 3) | (rgb[2] >> 3);
-            mr_word cw = (mr_word)v * (~(mr_word)0 / 0xFFFFu);
+            const mr_word cw = w565;
 #if MR_LANES64
             if (rb->depth != NULL) { /* both in one loop (fewer loop steps, measured) */
                 fill_words2((mr_word *)(void *)row0, (mr_word *)(void *)z0,
@@ -1246,8 +1255,13 @@ static inline int32_t seg_div(int32_t v, int32_t n)
  * visit, or kept from the band above in the setup cache (see
  * mr_raster_tri_cached): the walk and the sums continue exactly as if
  * the triangle had been set up afresh at that row. */
+/* no primitive id (ids are below 2^16): an empty cache entry, or none.
+ * The tag is the id itself (not id + 1 with 0 empty): a hit's test is
+ * one compare with the id (x86: one instruction less per entry). */
+#define MR_TAG_NONE 0xFFFFFFFFu
+
 typedef struct tri_st {
-    uint32_t tag;     /* cache: id + 1, 0 = empty */
+    uint32_t tag;     /* cache: the primitive id, MR_TAG_NONE = empty */
     uint32_t rflags;  /* raster flags it was set up with */
     int16_t next_row; /* first row not drawn yet */
     int16_t row1;     /* last row of the triangle */
@@ -2484,7 +2498,10 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
                                                         const int smooth, const int persp)
 {
     const int y = t->next_row;
-    if (y == t->lsw || y == t->hsw)
+    /* y == lsw or y == hsw: at most one of them is not -1 (tri_setup sets
+     * one, tri_switch and tri_rows_t only clear them), so lsw & hsw is
+     * that one or -1, and y >= 0 */
+    if (y == (t->lsw & t->hsw))
         tri_switch(t, y);
     const int32_t lo = t->L[0].q;
     int32_t hi = t->H[0].q;
@@ -2525,8 +2542,13 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
     }
     uint8_t *const crow = b->crow;
     mr_z16_t *const zrow = ztest ? b->zrow : 0;
-    const uint32_t gxz = t->gxz;
+#if !MR_LANES64
+    const uint32_t gxz = t->gxz; /* (Armv6-M: read here, measured) */
+#endif
     if (!persp) {
+#if MR_LANES64
+        const uint32_t gxz = t->gxz;
+#endif
         if (smooth) {
 #if MR_LANES64
             const uint64_t dy = bw != 0 ? lanes_of(t->zdy) : zl_dy(gxz, t->gxc[0], t->gxc[1]);
@@ -2545,8 +2567,18 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
         return;
     }
     /* tri_rows_t's perspective span, for this row */
-    const uint32_t gxq = t->gxq;
-    const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
+#if MR_LANES64
+    /* t's row values read where they are used (t is not changed before
+     * the span: late), after an empty asm with a memory clobber (no
+     * instruction; the compiler cannot reuse the loads above): read
+     * above, they were kept in stack copies, a store each, across the
+     * bound and the divisions */
+    __asm__("" ::: "memory");
+    c0s = t->cl[0];
+    c1s = t->cl[1];
+    c2s = t->cl[2];
+    q0 = t->ql;
+#endif
     int32_t q = (int32_t)q0;
     if (q < 1) q = 1;
     int32_t c0, c1, c2;
@@ -2555,10 +2587,21 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
     if (hi - lo < MR_PERSP_SEGMENT_PX) {
         int32_t n = hi - lo;
         if (n > 0) {
+#if MR_LANES64
+            /* read again after the divisions, as above */
+            __asm__("" ::: "memory");
+            c0s = t->cl[0];
+            c1s = t->cl[1];
+            c2s = t->cl[2];
+            q0 = t->ql;
+#endif
+            const uint32_t gxq = t->gxq;
+            const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
             int32_t e0, e1, e2;
             PERSP_END((uint32_t)n, n);
         }
 #if MR_LANES64
+        const uint32_t gxz = t->gxz; /* read here: not held across the divisions */
         const uint64_t dy = zl_dy(gxz, (uint32_t)dr, (uint32_t)dg);
         row1_px(crow, zrow, lo, hi, zl_y(z, (uint32_t)c0, (uint32_t)c1), dy,
                 zl_x(z, (uint32_t)c2), zl_dx(gxz, (uint32_t)db, dy), ztest);
@@ -2570,6 +2613,16 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
             tri_step_one(t);
         return;
     }
+#if MR_LANES64
+    __asm__("" ::: "memory"); /* read again for the segments, as above */
+    c0s = t->cl[0];
+    c1s = t->cl[1];
+    c2s = t->cl[2];
+    q0 = t->ql;
+    const uint32_t gxz = t->gxz;
+#endif
+    const uint32_t gxq = t->gxq;
+    const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
     uint32_t zs = z;
     for (int32_t x = lo;;) {
         int32_t xe = x + MR_PERSP_SEGMENT_PX;
@@ -2678,13 +2731,13 @@ void mr_raster_tcache_reset(mr_tcache *tc)
     tri_st *e = (tri_st *)tc->mem, *const end = e + tc->n;
     if (tc->n >= 4u) /* n: 0 or a power of two */
         for (; e != end; e += 4) {
-            e[0].tag = 0;
-            e[1].tag = 0;
-            e[2].tag = 0;
-            e[3].tag = 0;
+            e[0].tag = MR_TAG_NONE;
+            e[1].tag = MR_TAG_NONE;
+            e[2].tag = MR_TAG_NONE;
+            e[3].tag = MR_TAG_NONE;
         }
     for (; e != end; e++)
-        e->tag = 0;
+        e->tag = MR_TAG_NONE;
     tc->stored = 0;
 }
 
@@ -2695,19 +2748,19 @@ static inline __attribute__((always_inline)) void tri_visit_cached(tri_st *t,
                                                                    const mr_rband *rb)
 {
     if (t->row1 < rb->row_hi)
-        t->tag = 0; /* done */
+        t->tag = MR_TAG_NONE; /* done */
     tri_visit_rows(t, rb);
 }
 
-/* Sets t up for this band with cache tag `tag` (0: none) and visits it
- * (evicting the slot's triangle, which is then set up afresh when it
- * comes back: the same pixels either way). The one copy of the setup;
- * it ends in its own tail-called visit. */
+/* Sets t up for this band with cache tag `tag` (MR_TAG_NONE: none) and
+ * visits it (evicting the slot's triangle, which is then set up afresh
+ * when it comes back: the same pixels either way). The one copy of the
+ * setup; it ends in its own tail-called visit. */
 static __attribute__((noinline)) void tri_setup_visit(const mr_rband *rb, tri_st *t,
                                                       uint32_t tag, const mr_bvert *a,
                                                       const mr_bvert *b, const mr_bvert *c)
 {
-    t->tag = 0;
+    t->tag = MR_TAG_NONE;
     if (!tri_setup_t(t, rb, a, b, c, 0))
         return;
     t->tag = tag;
@@ -2718,7 +2771,7 @@ void mr_raster_tri(const mr_rband *rb, const mr_bvert *a, const mr_bvert *b,
                    const mr_bvert *c)
 {
     tri_st t;
-    tri_setup_visit(rb, &t, 0, a, b, c);
+    tri_setup_visit(rb, &t, MR_TAG_NONE, a, b, c);
 }
 
 /* Without a cache (out of line: its tri_st stays off the cached path's
@@ -2737,8 +2790,8 @@ void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
         return;
     }
     tri_st *t = (tri_st *)tc->mem + (id & (tc->n - 1u)); /* n: a power of two */
-    if (t->tag != id + 1u || t->next_row != rb->row_lo || t->rflags != rb->flags) {
-        tri_setup_visit(rb, t, id + 1u, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1],
+    if (t->tag != id || t->next_row != rb->row_lo || t->rflags != rb->flags) {
+        tri_setup_visit(rb, t, id, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1],
                         bv + p->v[2]);
         return;
     }
@@ -2794,21 +2847,21 @@ static inline __attribute__((always_inline)) int walk_miss_t(mr_rband *rb, tri_s
 #endif
 #if MR_ROWS_ONE && MR_LANES64
         if (one_row) { /* tri_setup_visit without its visit */
-            t->tag = 0;
+            t->tag = MR_TAG_NONE;
             if (!tri_setup_t(t, rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2],
                              1))
                 return 1;
-            t->tag = id + 1u;
+            t->tag = id;
             walk_lanes(t);
             return 2;
         }
 #else
         (void)one_row;
 #endif
-        tri_setup_visit(rb, t, id + 1u, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1],
+        tri_setup_visit(rb, t, id, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1],
                         bv + p->v[2]);
 #if MR_ROWS_ONE && MR_LANES64
-        if (t->tag != 0)
+        if (t->tag != MR_TAG_NONE)
             walk_lanes(t);
 #endif
     } else if (kind == MR_BK_STATE) {
@@ -2860,7 +2913,9 @@ static __attribute__((noinline)) void walk_one(mr_rband *rb, mr_tcache *tc, mr_w
     for (; pq != pe; pq++) {
         const uint32_t id = *pq;
         tri_st *const t = mem + (id & mask);
-        if (t->tag != id + 1u) {
+        /* the entry's place if it is kept (pk <= pq: L[pk] was read) */
+        *pk = (uint16_t)id;
+        if (t->tag != id) {
 #if MR_LANES64
             /* a state record here (one per band and state change): as
              * walk_miss, which finds it never finished (row bytes 0 and
@@ -2869,35 +2924,44 @@ static __attribute__((noinline)) void walk_one(mr_rband *rb, mr_tcache *tc, mr_w
                 (const mr_bprim *)(const void *)(w->bend - (id + 1u) * MR_BIN_PRIM_BYTES);
             if ((unsigned)(sp->v[0] >> MR_BK_SHIFT) == MR_BK_STATE) {
                 rb->flags = (uint32_t)sp->v[1] | ((uint32_t)sp->v[2] << 16);
-                *pk++ = (uint16_t)id;
+                pk++;
                 continue;
             }
             const int m = walk_miss_one(rb, t, w, id);
             if (m != 2) { /* else set up at row y: drawn below */
                 if (m)
-                    *pk++ = (uint16_t)id;
+                    pk++;
                 continue;
             }
 #else
             if (walk_miss(rb, t, w, id))
-                *pk++ = (uint16_t)id;
+                pk++;
             continue;
 #endif
         }
         MR_ASSERT(t->next_row == y && t->rflags == rb->flags);
+        /* kept unless it ends here */
         if (t->row1 == y)
-            t->tag = 0;
+            t->tag = MR_TAG_NONE;
         else
-            *pk++ = (uint16_t)id;
+            pk++;
 #if MR_LANES64
-        switch (t->mode & 7u) { /* 8 values: a table jump without a range check */
-        case 7: row1_t(t, rb, &b, 1, 1, 1); break;
-        case 5: row1_t(t, rb, &b, 0, 1, 1); break;
-        case 3: row1_t(t, rb, &b, 1, 1, 0); break;
-        case 2: row1_t(t, rb, &b, 1, 0, 0); break;
-        case 1: row1_t(t, rb, &b, 0, 1, 0); break;
-        default: row1_t(t, rb, &b, 0, 0, 0); break;
-        }
+        /* the usual modes first, a compare each: smooth depth-tested (3),
+         * perspective (7), flat (2) (the table jump was 6 instructions
+         * for every mode); 4 and 6 do not occur, mode 0's instance */
+        const unsigned mode = t->mode;
+        if (mode == 3)
+            row1_t(t, rb, &b, 1, 1, 0);
+        else if (mode == 7)
+            row1_t(t, rb, &b, 1, 1, 1);
+        else if (mode == 2)
+            row1_t(t, rb, &b, 1, 0, 0);
+        else if (mode == 5)
+            row1_t(t, rb, &b, 0, 1, 1);
+        else if (mode == 1)
+            row1_t(t, rb, &b, 0, 1, 0);
+        else
+            row1_t(t, rb, &b, 0, 0, 0);
 #else
         /* 32-bit registers: the instances' own functions (measured) */
         mr_row1[t->mode & 7u](t, rb);
@@ -2933,14 +2997,14 @@ void mr_raster_walk(mr_rband *rb, mr_tcache *tc, mr_walk *w)
     for (unsigned q = 0; q < ln; q++) {
         const uint32_t id = L[q];
         tri_st *const t = mem + (id & mask);
-        if (t->tag != id + 1u) {
+        if (t->tag != id) {
             if (walk_miss(rb, t, w, id))
                 L[k++] = (uint16_t)id;
             continue;
         }
         MR_ASSERT(t->next_row == rb->row_lo && t->rflags == rb->flags);
         if (t->row1 < rb->row_hi)
-            t->tag = 0;
+            t->tag = MR_TAG_NONE;
         else
             L[k++] = (uint16_t)id;
         tri_visit_rows(t, rb);
