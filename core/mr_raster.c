@@ -2046,6 +2046,293 @@ __asm__(".syntax unified\n\t"
         ".syntax divided\n\t"
 #endif
         );
+/* MR_ROWS_ZSQ_T1: mode 7's runs of rows by mr_rows_zsq565_t1 (its steps
+ * divide by the 16-pixel segments' n <= 16; other segment lengths and
+ * hardware-divide builds take the row loop below) */
+#if MR_SOFT_DIV && MR_PERSP_SEGMENT_PX == 16
+#define MR_ROWS_ZSQ_T1 1
+#else
+#define MR_ROWS_ZSQ_T1 0
+#endif
+#if MR_ROWS_ZSQ_T1
+/* The rows of a depth-tested smooth perspective RGB565 triangle
+ * (tri_rows_t, mode 7) up to its next side switch, as mr_rows_zs565_t1
+ * (the same rp): each span the stores of MR_ROW_DRAW's perspective
+ * branch, t stepped by mr_row_step_zcq_t1's code. Per row with lo <= hi'
+ * = min(hi, W1): c = the colours at lo (mr_persp_rgb_t1 of max(ql, 1)
+ * and cl), then segments from x = lo: xe = min(x + 16, hi'), n = xe - x,
+ * u = xe - lo; when n > 0, e = the colours at xe (mr_persp_rgb_t1 of
+ * max(ql + gxq u, 1), cl + gxc u, mod 2^32) and the steps (e - c) / n
+ * (C truncation); pixels x .. min(x + 15, hi') drawn by span565_zs_t1's
+ * loop from zs (zl + 16 gxz per earlier segment, mod 2^32) and c with
+ * those steps; the last segment is the one with x + 15 >= hi', else x +=
+ * 16, c = e. The C loop's segments are these (its one-segment branch is
+ * the first with xe = hi'); where its n is 0 (x = hi') it draws the one
+ * pixel x with c and its steps do not matter, so neither its colours at
+ * xe (they are c's) nor the steps are computed here.
+ * Steps: v = e - c, |v| < 2^24 (colours in [0, 2^24)), 1 <= n <= 16;
+ * n = 16 as seg_div (v / 16 by shifts), n < 16 by sdiv_small's two
+ * 12-bit digits of |v| with M = ceil(2^20 / n) from .Lrq_rcp (its proof
+ * holds for n = 1 too: M = 2^20 exact, a M < 2^32 for a < 2^12, the
+ * digits are |v|'s own) and negated for v < 0: the quotient of seg_div.
+ * AAPCS: r0 = t, r1 = rp; r4-r11 saved (pushed, r8-r11 through r4-r7),
+ * an 84-byte frame (80 used, sp 8-byte aligned at the calls): [sp]
+ * mr_persp_rgb_t1's fifth argument, #4 .. #28 as
+ * mr_rows_zs565_t1's #4 .. #28 (crow zrow pitch zpitch, rows left, W1,
+ * rp: MR_RS_T1_NEXT), #32 t, #36 c[0..2], #48 e[0..2], #60 lo, #64 hi',
+ * #68 x, #72 zs. gxz in r8 for all the rows; the segment's steps dr,
+ * dg 2^8, db in r9-r11 (mr_persp_rgb_t1 uses only r0-r7, ip and lr,
+ * and keeps r4-r7: n stays in r4 across its call). The pixel loop's
+ * registers as in mr_rows_zs565_t1; the step divisions: r4 n, r5 M,
+ * r0-r2 temporaries. Conditional branches reach 256 bytes: the row's
+ * empty-span path and step lie before the span code, which returns to
+ * them by b. */
+void mr_rows_zsq565_t1(tri_st *t, mr_rows_t1 *rp);
+/* floor(r0 / n) for r0 < 2^24, n < 16 (sdiv_small's digits): r4 = n,
+ * r5 = M; r1, r2 clobbered */
+#define MR_RQ_T1_UDIV                                                          \
+    "lsrs  r1, r0, #12\n\t"                                                    \
+    "muls  r1, r5, r1\n\t"                                                     \
+    "lsrs  r1, r1, #20\n\t" /* the high digit */                               \
+    "movs  r2, r1\n\t"                                                         \
+    "muls  r2, r4, r2\n\t"                                                     \
+    "lsls  r2, r2, #12\n\t"                                                    \
+    "subs  r0, r0, r2\n\t" /* the second partial dividend */                   \
+    "muls  r0, r5, r0\n\t"                                                     \
+    "lsrs  r0, r0, #20\n\t"                                                    \
+    "lsls  r1, r1, #12\n\t"                                                    \
+    "orrs  r0, r1\n\t"
+/* one channel's step (k: its labels) from e (eoff) and c (coff) into
+ * hreg, after the instruction sh (green: times 2^8); v < 0 divides -v
+ * and negates; r4 = n < 16, r5 = M; r0-r2 clobbered */
+#define MR_RQ_T1_STEP(k, eoff, coff, sh, hreg)                                 \
+    "ldr   r0, [sp, #" eoff "]\n\t"                                            \
+    "ldr   r1, [sp, #" coff "]\n\t"                                            \
+    "subs  r0, r0, r1\n\t" /* v */                                             \
+    "bmi   .Lrq_neg" k "\n\t" MR_RQ_T1_UDIV                                   \
+    "b     .Lrq_st" k "\n"                                                     \
+    ".Lrq_neg" k ":\n\t"                                                       \
+    "negs  r0, r0\n\t" MR_RQ_T1_UDIV                                           \
+    "negs  r0, r0\n"                                                           \
+    ".Lrq_st" k ":\n\t" sh "mov   " hreg ", r0\n\t"
+/* the same for n = 16: v / 16 (C truncation) = (v + (v < 0 ? 15 : 0)) >>
+ * 4 (arithmetic); r0, r1 clobbered */
+#define MR_RQ_T1_STEP16(eoff, coff, sh, hreg)                                  \
+    "ldr   r0, [sp, #" eoff "]\n\t"                                            \
+    "ldr   r1, [sp, #" coff "]\n\t"                                            \
+    "subs  r0, r0, r1\n\t"                                                     \
+    "asrs  r1, r0, #31\n\t"                                                    \
+    "lsrs  r1, r1, #28\n\t"                                                    \
+    "adds  r0, r0, r1\n\t"                                                     \
+    "asrs  r0, r0, #4\n\t" sh "mov   " hreg ", r0\n\t"
+__asm__(".syntax unified\n\t"
+        ".thumb\n\t"
+        ".pushsection .text.mr_rows_zsq565_t1,\"ax\",%progbits\n\t"
+        ".balign 4\n\t"
+        ".global mr_rows_zsq565_t1\n\t"
+        ".hidden mr_rows_zsq565_t1\n\t"
+        ".type mr_rows_zsq565_t1, %function\n\t"
+        ".thumb_func\n"
+        "mr_rows_zsq565_t1:\n\t"
+        "push  {r4, r5, r6, r7, lr}\n\t"
+        "mov   r4, r8\n\t"
+        "mov   r5, r9\n\t"
+        "mov   r6, r10\n\t"
+        "mov   r7, r11\n\t"
+        "push  {r4, r5, r6, r7}\n\t"
+        "sub   sp, #84\n\t" /* 36 + 84 bytes pushed: 8-byte aligned */
+        "str   r0, [sp, #32]\n\t"
+        "str   r1, [sp, #28]\n\t"
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow pitch zpitch n W1 */
+        "add   r1, sp, #4\n\t"
+        "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
+        "movs  r1, #140\n\t"
+        "ldr   r1, [r0, r1]\n\t" /* gxz */
+        "mov   r8, r1\n"
+        ".Lrq_row:\n\t"
+        "ldr   r0, [sp, #32]\n\t"
+        "ldr   r1, [r0, #20]\n\t" /* lo = L[0].q */
+        "ldr   r2, [r0, #60]\n\t" /* hi = H[0].q */
+        "ldr   r3, [sp, #24]\n\t"
+        "cmp   r2, r3\n\t"
+        "ble   1f\n\t"
+        "movs  r2, r3\n"
+        "1:\n\t"
+        "cmp   r1, r2\n\t"
+        "ble   .Lrq_span\n"
+        ".Lrq_step:\n\t"
+        "ldr   r0, [sp, #32]\n\t"
+        MR_RS_T1_EDGES MR_RS_T1_ZCQ_ST
+        "subs  r0, #40\n\t"
+        "stm   r0!, {r1, r2, r3, r4, r5}\n\t"
+        "b     .Lrq_next\n\t"
+        MR_RS_T1_CARRY MR_RS_T1_ZCQ_ST
+        "ldm   r0!, {r6, r7}\n\t" /* gxz, gxc[0] */
+        "adds  r1, r1, r6\n\t"
+        "adds  r2, r2, r7\n\t"
+        "ldm   r0!, {r6, r7}\n\t"
+        "adds  r3, r3, r6\n\t"
+        "adds  r4, r4, r7\n\t"
+        "ldm   r0!, {r6}\n\t"
+        "adds  r5, r5, r6\n\t"
+        "subs  r0, #60\n\t"
+        "stm   r0!, {r1, r2, r3, r4, r5}\n"
+        ".Lrq_next:\n\t"
+        MR_RS_T1_NEXT(".Lrq_row")
+        "add   sp, #84\n\t"
+        "pop   {r4, r5, r6, r7}\n\t"
+        "mov   r8, r4\n\t"
+        "mov   r9, r5\n\t"
+        "mov   r10, r6\n\t"
+        "mov   r11, r7\n\t"
+        "pop   {r4, r5, r6, r7, pc}\n\t"
+        ".Lrq_span:\n\t"
+        "str   r1, [sp, #60]\n\t"
+        "str   r2, [sp, #64]\n\t"
+        "str   r1, [sp, #68]\n\t" /* x = lo */
+        "adds  r0, #100\n\t"
+        "ldm   r0!, {r1, r2, r3, r4, r5}\n\t" /* zl cl[0..2] ql */
+        "str   r1, [sp, #72]\n\t" /* zs = zl */
+        "str   r4, [sp]\n\t"
+        "movs  r1, r5\n\t"
+        "cmp   r1, #1\n\t"
+        "bge   2f\n\t"
+        "movs  r1, #1\n"
+        "2:\n\t"
+        "add   r0, sp, #36\n\t"
+        "bl    mr_persp_rgb_t1\n" /* c */
+        ".Lrq_seg:\n\t"
+        "ldr   r1, [sp, #68]\n\t" /* x */
+        "ldr   r3, [sp, #64]\n\t" /* hi' */
+        "movs  r2, #16\n\t"
+        "adds  r2, r2, r1\n\t"
+        "cmp   r2, r3\n\t"
+        "ble   3f\n\t"
+        "movs  r2, r3\n"
+        "3:\n\t" /* xe */
+        "subs  r4, r2, r1\n\t" /* n */
+        "bne   4f\n\t"
+        "b     .Lrq_draw\n"
+        "4:\n\t"
+        "ldr   r1, [sp, #60]\n\t"
+        "subs  r6, r2, r1\n\t" /* u */
+        "ldr   r0, [sp, #32]\n\t"
+        "adds  r0, #144\n\t"
+        "ldm   r0!, {r2, r3, r5, r7}\n\t" /* gxc[0..2] gxq */
+        "muls  r2, r6, r2\n\t"
+        "muls  r3, r6, r3\n\t"
+        "muls  r5, r6, r5\n\t"
+        "muls  r7, r6, r7\n\t"
+        "subs  r0, #56\n\t" /* &cl[0]: cl[1] at #4, cl[2] #8, ql #12 */
+        "ldr   r1, [r0, #12]\n\t"
+        "adds  r1, r1, r7\n\t" /* q */
+        "cmp   r1, #1\n\t"
+        "bge   11f\n\t"
+        "movs  r1, #1\n"
+        "11:\n\t"
+        "ldr   r7, [r0, #8]\n\t"
+        "adds  r5, r5, r7\n\t"
+        "str   r5, [sp]\n\t" /* cq2 */
+        "ldr   r7, [r0]\n\t"
+        "adds  r2, r2, r7\n\t" /* cq0 */
+        "ldr   r7, [r0, #4]\n\t"
+        "adds  r3, r3, r7\n\t" /* cq1 */
+        "add   r0, sp, #48\n\t"
+        "bl    mr_persp_rgb_t1\n\t" /* e; r4 = n kept */
+        "cmp   r4, #16\n\t"
+        "bne   9f\n\t"
+        MR_RQ_T1_STEP16("48", "36", "", "r9")
+        MR_RQ_T1_STEP16("52", "40", "lsls  r0, r0, #8\n\t", "r10")
+        MR_RQ_T1_STEP16("56", "44", "", "r11")
+        "b     10f\n"
+        "9:\n\t"
+        "ldr   r5, =.Lrq_rcp - 4\n\t"
+        "lsls  r0, r4, #2\n\t"
+        "ldr   r5, [r5, r0]\n\t" /* M */
+        MR_RQ_T1_STEP("0", "48", "36", "", "r9")
+        MR_RQ_T1_STEP("1", "52", "40", "lsls  r0, r0, #8\n\t", "r10")
+        MR_RQ_T1_STEP("2", "56", "44", "", "r11")
+        "10:\n\t"
+        "ldr   r1, [sp, #68]\n\t"
+        "ldr   r2, [sp, #64]\n"
+        ".Lrq_draw:\n\t" /* r1 = x, r2 = hi' */
+        "movs  r3, #15\n\t"
+        "adds  r3, r3, r1\n\t"
+        "cmp   r3, r2\n\t"
+        "ble   5f\n\t"
+        "movs  r3, r2\n"
+        "5:\n\t"
+        "adds  r3, #1\n\t"
+        "lsls  r3, r3, #1\n\t" /* 2 (min(x + 15, hi') + 1) */
+        "lsls  r1, r1, #1\n\t"
+        "subs  r6, r1, r3\n\t" /* the byte offset, < 0 */
+        "ldr   r4, [sp, #4]\n\t"
+        "adds  r4, r4, r3\n\t" /* ce */
+        "ldr   r5, [sp, #8]\n\t"
+        "adds  r5, r5, r3\n\t" /* ze */
+        "ldr   r1, [sp, #72]\n\t" /* z */
+        "add   r0, sp, #36\n\t"
+        "ldm   r0!, {r2, r3, r7}\n\t" /* c: r g b */
+        "mov   ip, r7\n\t"
+        "lsls  r3, r3, #8\n"
+        "6:\n\t"
+        "ldrh  r7, [r5, r6]\n\t"
+        "lsrs  r0, r1, #14\n\t"
+        "cmp   r0, r7\n\t"
+        "bhs   7f\n\t"
+        "strh  r0, [r5, r6]\n\t"
+        "lsrs  r0, r2, #19\n\t"
+        "lsls  r0, r0, #11\n\t"
+        "lsrs  r7, r3, #26\n\t"
+        "lsls  r7, r7, #5\n\t"
+        "orrs  r0, r0, r7\n\t"
+        "mov   r7, ip\n\t"
+        "lsrs  r7, r7, #19\n\t"
+        "orrs  r0, r0, r7\n\t"
+        "strh  r0, [r4, r6]\n"
+        "7:\n\t"
+        "add   r1, r8\n\t"
+        "add   r2, r9\n\t"
+        "add   r3, r10\n\t"
+        "add   ip, r11\n\t"
+        "adds  r6, r6, #2\n\t"
+        "bne   6b\n\t"
+        /* the last segment: x + 15 >= hi' */
+        "ldr   r1, [sp, #68]\n\t"
+        "adds  r1, #15\n\t"
+        "ldr   r2, [sp, #64]\n\t"
+        "cmp   r1, r2\n\t"
+        "blt   8f\n\t"
+        "b     .Lrq_step\n"
+        "8:\n\t"
+        "adds  r1, #1\n\t"
+        "str   r1, [sp, #68]\n\t" /* x += 16 */
+        "ldr   r1, [sp, #72]\n\t"
+        "mov   r2, r8\n\t"
+        "lsls  r2, r2, #4\n\t"
+        "adds  r1, r1, r2\n\t"
+        "str   r1, [sp, #72]\n\t" /* zs += 16 gxz */
+        "add   r0, sp, #48\n\t"
+        "ldm   r0!, {r1, r2, r3}\n\t"
+        "subs  r0, #24\n\t"
+        "stm   r0!, {r1, r2, r3}\n\t" /* c = e */
+        "b     .Lrq_seg\n\t"
+        ".ltorg\n\t"
+        ".balign 4\n"
+        /* M = ceil(2^20 / n), n = 1 .. 15 */
+        ".Lrq_rcp:\n\t"
+        ".word 1048576, 524288, 349526, 262144, 209716, 174763, 149797, 131072\n\t"
+        ".word 116509, 104858, 95326, 87382, 80660, 74899, 69906\n\t"
+        ".size mr_rows_zsq565_t1, . - mr_rows_zsq565_t1\n\t"
+        ".popsection\n\t"
+#ifndef __ARM_ASM_SYNTAX_UNIFIED__
+        ".syntax divided\n\t"
+#endif
+        );
+#undef MR_RQ_T1_UDIV
+#undef MR_RQ_T1_STEP
+#undef MR_RQ_T1_STEP16
+#endif
 #undef MR_RS_T1_EDGES
 #undef MR_RS_T1_CARRY
 #undef MR_RS_T1_ZCQ_ST
@@ -2322,7 +2609,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     if (fmt < 0 ? rb->depth != 0 : ztest)
         zrow = rb->depth + band_row * zpitch;
 
-    if (fmt == MR_FMT_RGB565 && ztest && !persp) {
+    if (fmt == MR_FMT_RGB565 && ztest && (!persp || MR_ROWS_ZSQ_T1)) {
         /* one call per run of rows ys .. ye - 1 without a switch (ye: the
          * next switch row, or row1 + 1 when none is left in the visit) */
         mr_rows_t1 rp = {crow, zrow, pitch, zpitch * (uint32_t)sizeof(mr_z16_t), 0, W1};
@@ -2333,7 +2620,11 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
             }
             const int ye = nsw > ys && nsw <= row1 ? nsw : row1 + 1;
             rp.n = ye - ys;
-            if (smooth)
+            if (persp) {
+#if MR_ROWS_ZSQ_T1
+                mr_rows_zsq565_t1(t, &rp);
+#endif
+            } else if (smooth)
                 mr_rows_zs565_t1(t, &rp);
             else
                 mr_rows_z565_t1(t, &rp, ((pr >> 8) & 0xF800u) | ((pg >> 13) & 0x7E0u) | (pb >> 19));
@@ -2672,18 +2963,33 @@ static inline __attribute__((always_inline)) void tri_rows_one(tri_st *t, const 
 }
 #endif
 
+/* MR_ROWS_SPLIT (Armv6-M, MR_ASM_T1 with MR_ROWS_FULL): the visits of
+ * depth-tested RGB565 triangles (modes 2, 3, 7: the Thumb-1 rows
+ * functions) in tri_rows itself, the other instances in tri_rows_c out of
+ * line: these visits do not pay the C loops' frame and register saves. */
+#define MR_ROWS_SPLIT (MR_ASM_T1 && MR_ROWS_FULL && (MR_CFG_FORMATS & MR_FMTBIT_RGB565))
+
 /* Rows of a visit (with MR_ROWS_ONE: one not drawing a single RGB565
- * row, tri_one_row). */
+ * row, tri_one_row; with MR_ROWS_SPLIT: one not of modes 2, 3, 7 in
+ * RGB565). */
+#if MR_ROWS_SPLIT
+static __attribute__((noinline)) void tri_rows_c(tri_st *t, const mr_rband *rb)
+#else
 static void tri_rows(tri_st *t, const mr_rband *rb)
+#endif
 {
 #if MR_CFG_FORMATS & MR_FMTBIT_RGB565
 #if MR_ROWS_FULL
     if (rb->format == MR_FMT_RGB565) {
         switch (t->mode) {
+#if !MR_ROWS_SPLIT
         case 7: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 0); break;
+#endif
         case 5: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 1, 0); break;
+#if !MR_ROWS_SPLIT
         case 3: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 0); break;
         case 2: tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 0); break;
+#endif
         case 1: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 1, 0, 0); break;
         default: tri_rows_t(t, rb, MR_FMT_RGB565, 0, 0, 0, 0); break;
         }
@@ -2707,6 +3013,22 @@ static void tri_rows(tri_st *t, const mr_rband *rb)
     else
         tri_rows_t(t, rb, -1, 0, t->smooth, 0, fn);
 }
+
+#if MR_ROWS_SPLIT
+static void tri_rows(tri_st *t, const mr_rband *rb)
+{
+    if (rb->format == MR_FMT_RGB565 && (t->mode & 2u)) {
+        if (t->mode & 4u)
+            tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 1, 0);
+        else if (t->mode & 1u)
+            tri_rows_t(t, rb, MR_FMT_RGB565, 1, 1, 0, 0);
+        else
+            tri_rows_t(t, rb, MR_FMT_RGB565, 1, 0, 0, 0);
+        return;
+    }
+    tri_rows_c(t, rb);
+}
+#endif
 
 /* Rows of a visit. */
 static inline __attribute__((always_inline)) void tri_visit_rows(tri_st *t,

@@ -65,7 +65,8 @@ uint32_t mr_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
  * (mr_raster.c), step by step:
  *   q prepared as mr_divisor_of(q): dn = q 2^s in [2^30, 2^31) (r4), s
  *   (r5), R (r6); the common q in [2^29, 2^30) by one shift (as the C
- *   code), the others by mr_divisor_of's five steps; R = x + ((x (e >>
+ *   code), q in [2^28, 2^29) by a shift by 2 (mr_divisor_of's steps end
+ *   there with s = 2), the others by mr_divisor_of's five steps; R = x + ((x (e >>
  *   8)) >> 23) with x = mr_rcp_tab[(dn >> 22) & 255] (dn >> 22 is in
  *   [256, 512): the table address less 512 bytes, indexed by 2 (dn >> 22)),
  *   D = (dn >> 15) + 1, e = 2^31 - D x in [0, 2^24): -(D x) mod 2^32 =
@@ -141,13 +142,18 @@ __asm__(".pushsection .text.mr_persp_rgb_t1,\"ax\",%progbits\n\t"
         "mr_persp_rgb_t1:\n\t"
         "push  {r3, r4, r5, r6, r7, lr}\n\t" /* cq1 at [sp], cq2 at [sp, #24] */
         "mov   ip, r1\n\t"
-        "movs  r7, #128\n\t"
-        "lsls  r7, r7, #8\n\t"
+        "ldr   r7, =0x8000\n\t"
         "mov   lr, r7\n\t" /* 2^15 (lr is restored into pc) */
         /* q in [2^29, 2^30): dn = 2 q, s = 1 */
         "lsls  r4, r1, #1\n\t"
         "movs  r5, #1\n\t"
         "lsrs  r7, r1, #29\n\t"
+        "cmp   r7, #1\n\t"
+        "beq   .Lpt1_rcp\n\t"
+        /* q in [2^28, 2^29) (the next most common): dn = 4 q, s = 2 */
+        "lsls  r4, r1, #2\n\t"
+        "movs  r5, #2\n\t"
+        "lsrs  r7, r1, #28\n\t"
         "cmp   r7, #1\n\t"
         "beq   .Lpt1_rcp\n\t"
         /* the other q: mr_divisor_of's steps (q >= 2^30: none) */
