@@ -1539,19 +1539,20 @@ static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_b
     return 1;
 }
 
-/* PERSP_END(u, n): in a row's perspective span, the colours e0, e1, e2
- * at pixel lo + u (q0, c0s..c2s: the plane values at lo, gxq, gxc0..gxc2
- * their x gradients; q clamped to >= 1) and, when n > 0, the steps dr,
- * dg, db from the colours c0..c2 of the pixel n before it. Colours are in
- * [0, 2^24): the differences and their quotients are exact in 32 bits.
- * (A macro on the caller's locals, like PERSP_RGB.) */
-#define PERSP_END(u, n)                                                       \
+/* PERSP_END(u, n, qs, cs0, cs1, cs2): in a row's perspective span, the
+ * colours e0, e1, e2 at pixel lo + u (qs, cs0..cs2: the plane values at
+ * lo, gxq, gxc0..gxc2 their x gradients; q clamped to >= 1) and, when
+ * n > 0, the steps dr, dg, db from the colours c0..c2 of the pixel n
+ * before it. Colours are in [0, 2^24): the differences and their
+ * quotients are exact in 32 bits. (A macro on the caller's locals, like
+ * PERSP_RGB.) */
+#define PERSP_END(u, n, qs, cs0, cs1, cs2)                                    \
     do {                                                                      \
         const uint32_t u_ = (u);                                              \
-        int32_t q_ = (int32_t)(q0 + gxq * u_);                                \
+        int32_t q_ = (int32_t)((qs) + gxq * u_);                              \
         if (q_ < 1) q_ = 1;                                                   \
-        PERSP_RGB(e0, e1, e2, q_, c0s + gxc0 * u_, c1s + gxc1 * u_,           \
-                  c2s + gxc2 * u_);                                           \
+        PERSP_RGB(e0, e1, e2, q_, (cs0) + gxc0 * u_, (cs1) + gxc1 * u_,       \
+                  (cs2) + gxc2 * u_);                                         \
         if ((n) > 0) {                                                        \
             dr = seg_div(e0 - c0, (n));                                       \
             dg = seg_div(e1 - c1, (n));                                       \
@@ -2390,10 +2391,34 @@ __asm__(".syntax unified\n\t"
         }                                                                     \
     } while (0)
 
-/* MR_ROW_DRAW(): row y's span(s), pixels lo .. min(hi, W1) with the
+/* t through a copy of the pointer the compiler cannot see through: what
+ * is read through it is loaded again, not taken from a value read before
+ * (kept in a register or a stack slot) */
+static inline __attribute__((always_inline)) tri_st *tri_opaque(tri_st *t)
+{
+    __asm__("" : "+r"(t));
+    return t;
+}
+
+/* MR_ROW_PERSP_END(rl, u, n): MR_ROW_DRAW's PERSP_END; with rl the plane
+ * values at lo read from t again (tri_opaque), which costs a load where
+ * holding them across the span start's divisions costs a stack store and
+ * a load. */
+#define MR_ROW_PERSP_END(rl, u, n)                                            \
+    do {                                                                      \
+        const tri_st *const tv_ = (rl) ? tri_opaque(t) : t;                   \
+        PERSP_END((u), (n), (rl) ? tv_->ql : q0, (rl) ? tv_->cl[0] : c0s,     \
+                  (rl) ? tv_->cl[1] : c1s, (rl) ? tv_->cl[2] : c2s);          \
+    } while (0)
+
+/* MR_ROW_DRAW(rl): row y's span(s), pixels lo .. min(hi, W1) with the
  * plane values z, q0, c0s..c2s at (lo, y) (a macro on the locals of
- * tri_rows_t's row loops, like MR_ROW_STEP). */
-#define MR_ROW_DRAW()                                                         \
+ * tri_rows_t's row loops, like MR_ROW_STEP). rl (a constant): they are
+ * also t's zl, ql, cl[0..2], and a perspective span reads some of them
+ * from t again after its start's divisions (tri_opaque; measured on the
+ * sphere: the segment ends' values -10 K, the one-segment span's z
+ * -0.9 K; not its lo, +8 K, nor the longer spans' z, +3 K). */
+#define MR_ROW_DRAW(rl)                                                       \
     do {                                                                      \
         /* no lo < 0 clamp: a pixel x of a non-empty span has its centre      \
          * in the closed triangle, 16 x + 8 >= min x_q4 >= 0, so x >= 0;      \
@@ -2422,9 +2447,10 @@ __asm__(".syntax unified\n\t"
                     int32_t n = hi - lo;                                      \
                     if (n > 0) { /* n < MR_PERSP_SEGMENT_PX */                \
                         int32_t e0, e1, e2;                                   \
-                        PERSP_END((uint32_t)n, n);                            \
+                        MR_ROW_PERSP_END(rl, (uint32_t)n, n);                 \
                     }                                                         \
-                    row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y, z, \
+                    row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y,    \
+                             (rl) ? tri_opaque(t)->zl : z,                    \
                              gxz, (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,   \
                              (uint32_t)dr, (uint32_t)dg, (uint32_t)db);       \
                 } else {                                                      \
@@ -2436,7 +2462,7 @@ __asm__(".syntax unified\n\t"
                             xe = hi;                                          \
                         int32_t n = xe - x;                                   \
                         int32_t e0, e1, e2;                                   \
-                        PERSP_END((uint32_t)(xe - lo), n);                    \
+                        MR_ROW_PERSP_END(rl, (uint32_t)(xe - lo), n);         \
                         row_span(fmt, ztest, 1, fn, &s, crow, zrow, x,        \
                                  last ? xe : xe - 1, y, zs, gxz,              \
                                  (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,    \
@@ -2454,6 +2480,12 @@ __asm__(".syntax unified\n\t"
         }                                                                     \
     } while (0)
 
+/* MR_ROW_WB(used): whether tri_rows_t's loop writes back a plane's value
+ * or step; an unused plane (the q of an affine triangle) is not stepped,
+ * so its store is the value t already has, and 64-bit hosts skip it (-3 K
+ * on the sphere's 10-row bands, -46 K on mesh10k; the store kept
+ * elsewhere, where the code is left as it was) */
+#define MR_ROW_WB(used) ((used) || !MR_LANES64)
 #if !MR_ASM_T1
 /* Draws rows t->next_row .. min(t->row1, rb->row_hi - 1) and leaves t at
  * the row after them. Instanced by pixel format (fmt >= 0: the span is
@@ -2492,6 +2524,74 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     if (fmt < 0 ? rb->depth != 0 : ztest)
         zrow = rb->depth + band_row * zpitch;
 
+#if MR_LANES64
+    /* 64-bit hosts, perspective rows: the loop on t itself, as on Armv6-M
+     * (the same rows and the same state left in t: tri_switch is the
+     * switch of the loop below, the step after the span tri_step_one's,
+     * inlined). The visit copies no walk or plane values into locals and
+     * back, the span reads the row's values from t where it needs them
+     * (MR_ROW_DRAW(1)), and its divisions and lanes get the registers.
+     * Affine rows keep the locals (on t: +20 K on the sphere). The visit's
+     * last row is stepped only when the triangle goes on (as
+     * MR_ROW_DEAD_SKIP: else the state is dead). */
+    if (persp) {
+        for (int y = row0; y <= row1; y++) {
+            if (y == nsw) { /* a side switches to its second edge here */
+                tri_switch(t, y);
+                nsw = next_switch(t->lsw, t->hsw);
+            }
+            const int32_t lo = t->L[0].q;
+            int32_t hi = t->H[0].q;
+            const uint32_t z = t->zl, q0 = t->ql, c0s = t->cl[0], c1s = t->cl[1], c2s = t->cl[2];
+            MR_ROW_DRAW(1);
+            if (y == row1) {
+                if (row1 < t->row1)
+                    tri_step_one(t); /* the same step, out of line */
+                break;
+            }
+            /* the step reads t again (tri_opaque), not holding the row's
+             * values read above across the pixel loop */
+            tri_st *tp = tri_opaque(t);
+            {
+                int32_t q = tp->L[0].q + tp->L[0].sq, r = tp->L[0].r - tp->L[0].sr;
+                uint32_t zn = tp->zl + tp->stz, qn = tp->ql + tp->stq;
+                uint32_t n0 = tp->cl[0] + tp->stc[0], n1 = tp->cl[1] + tp->stc[1],
+                         n2 = tp->cl[2] + tp->stc[2];
+                if (r < 0) {
+                    r += tp->L[0].D;
+                    q++;
+                    zn += tp->gxz;
+                    qn += tp->gxq;
+                    n0 += tp->gxc[0];
+                    n1 += tp->gxc[1];
+                    n2 += tp->gxc[2];
+                }
+                tp->L[0].q = q;
+                tp->zl = zn;
+                tp->ql = qn;
+                tp->cl[0] = n0;
+                tp->cl[1] = n1;
+                tp->cl[2] = n2;
+                /* q and r stored through different pointers: paired, they
+                 * are made as one vector (-4.4 K on the sphere) */
+                tp = tri_opaque(tp);
+                tp->L[0].r = r;
+                int32_t hq = tp->H[0].q + tp->H[0].sq, hr = tp->H[0].r + tp->H[0].sr;
+                if (hr >= tp->H[0].D) {
+                    hr -= tp->H[0].D;
+                    hq++;
+                }
+                tp->H[0].q = hq;
+                tp->H[0].r = hr;
+            }
+            crow += pitch;
+            if (fmt < 0 ? zrow != 0 : ztest)
+                zrow += zpitch;
+        }
+        t->next_row = (int16_t)(row1 + 1);
+        return;
+    }
+#endif
     for (int y = row0; y <= row1; y++) {
         if (y == nsw) { /* a side switches to its second edge here (side_init) */
             if (y == lsw) {
@@ -2540,7 +2640,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
          * values and the next row's are not both live across it) */
         if (!MR_ROW_LATE)
             MR_ROW_STEP();
-        MR_ROW_DRAW();
+        MR_ROW_DRAW(0);
         if (MR_ROW_LATE)
             MR_ROW_STEP();
         crow += pitch;
@@ -2551,7 +2651,8 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         return; /* done: the state is dead (the visit freed its entry) */
     t->next_row = (int16_t)(row1 + 1);
     t->zl = zl;
-    t->ql = ql;
+    if (MR_ROW_WB(persp))
+        t->ql = ql;
     t->cl[0] = cl0;
     t->cl[1] = cl1;
     t->cl[2] = cl2;
@@ -2565,7 +2666,8 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         t->L[0].D = l0D;
         t->lsw = -1;
         t->stz = stz;
-        t->stq = stq;
+        if (MR_ROW_WB(persp))
+            t->stq = stq;
         t->stc[0] = stc0;
         t->stc[1] = stc1;
         t->stc[2] = stc2;
@@ -2642,7 +2744,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
         int32_t hi = t->H[0].q;
         /* the plane values at (lo, y) */
         const uint32_t z = t->zl, q0 = t->ql, c0s = t->cl[0], c1s = t->cl[1], c2s = t->cl[2];
-        MR_ROW_DRAW();
+        MR_ROW_DRAW(0);
         if (persp)
             mr_row_step_zcq_t1(t);
         else if (smooth)
@@ -2889,7 +2991,7 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
             const uint32_t gxq = t->gxq;
             const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
             int32_t e0, e1, e2;
-            PERSP_END((uint32_t)n, n);
+            PERSP_END((uint32_t)n, n, q0, c0s, c1s, c2s);
         }
 #if MR_LANES64
         const uint32_t gxz = t->gxz; /* read here: not held across the divisions */
@@ -2922,7 +3024,7 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
             xe = hi;
         int32_t n = xe - x;
         int32_t e0, e1, e2;
-        PERSP_END((uint32_t)(xe - lo), n);
+        PERSP_END((uint32_t)(xe - lo), n, q0, c0s, c1s, c2s);
         span_px(MR_FMT_RGB565, ztest, 1, crow, zrow, x, last ? xe : xe - 1, zs, gxz,
                 (uint32_t)c0, (uint32_t)c1, (uint32_t)c2, (uint32_t)dr, (uint32_t)dg,
                 (uint32_t)db, 0, y);
