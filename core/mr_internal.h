@@ -294,9 +294,24 @@ typedef struct mr_divisor {
  * within 2^-8 of it */
 extern const uint16_t mr_rcp_tab[256];
 
-static inline mr_divisor mr_divisor_of(uint32_t d) /* 1 <= d < 2^31 */
+/* the divisor of dn = d in [2^30, 2^31) shifted by s: one Newton step
+ * from the table's x0 <= 2^31 / D: e = 2^31 - D x0 in [0, 2^24) and
+ * x0 < 2^16, so x0 (e >> 8) < 2^32; the step stays at or below 2^31 / D
+ * (Newton's reciprocal iteration approaches from below, the truncations
+ * only lower it) and ends within 2 of it */
+static inline __attribute__((always_inline)) mr_divisor mr_divisor_norm(uint32_t d, uint32_t s)
 {
     mr_divisor v;
+    uint32_t D = (d >> 15) + 1, x = mr_rcp_tab[(d >> 22) & 255u];
+    uint32_t e = 0x80000000u - D * x;
+    v.R = x + ((x * (e >> 8)) >> 23);
+    v.dn = d;
+    v.s = s;
+    return v;
+}
+
+static inline mr_divisor mr_divisor_of(uint32_t d) /* 1 <= d < 2^31 */
+{
     uint32_t s = 0;
     /* each step keeps d < 2^31 and raises its lower bound: 2^15, 2^23,
      * 2^27, 2^29, 2^30 (skipped for a d already in [2^30, 2^31), the
@@ -323,16 +338,34 @@ static inline mr_divisor mr_divisor_of(uint32_t d) /* 1 <= d < 2^31 */
             s += 1;
         }
     }
-    /* one Newton step from the table's x0 <= 2^31 / D: e = 2^31 - D x0 in
-     * [0, 2^24) and x0 < 2^16, so x0 (e >> 8) < 2^32; the step stays at or
-     * below 2^31 / D (Newton's reciprocal iteration approaches from below,
-     * the truncations only lower it) and ends within 2 of it */
-    uint32_t D = (d >> 15) + 1, x = mr_rcp_tab[(d >> 22) & 255u];
-    uint32_t e = 0x80000000u - D * x;
-    v.R = x + ((x * (e >> 8)) >> 23);
-    v.dn = d;
-    v.s = s;
-    return v;
+    return mr_divisor_norm(d, s);
+}
+
+/* mr_divisor_of(d) for 16 <= d < 2^20 (the edge walk's D = 16 |dy|): d
+ * 2^11 is in [2^15, 2^31), so the remaining shift is below 16 and the
+ * steps of 8, 4, 2 and 1 reach [2^30, 2^31); dn = d 2^s in that range
+ * fixes s, and R follows from dn alone: the same divisor. */
+static inline mr_divisor mr_divisor_of20(uint32_t d)
+{
+    uint32_t s = 11;
+    d <<= 11;
+    if ((d >> 23) == 0) {
+        d <<= 8;
+        s += 8;
+    }
+    if ((d >> 27) == 0) {
+        d <<= 4;
+        s += 4;
+    }
+    if ((d >> 29) == 0) {
+        d <<= 2;
+        s += 2;
+    }
+    if ((d >> 30) == 0) {
+        d <<= 1;
+        s += 1;
+    }
+    return mr_divisor_norm(d, s);
 }
 
 #if MR_SOFT_DIV && MR_ASM_T1
@@ -386,6 +419,15 @@ static inline uint32_t mr_udiv64_by(const mr_divisor *v, uint64_t n, uint32_t *r
     q |= mr_div_digit(v, &h, l & 0xFFu, 8);
     *rem = h >> v->s;
     return q;
+}
+
+/* mr_udiv64_by's quotient alone, out of line (a copy in each object that
+ * calls it): no remainder store and, with n in r2:r3 on 32-bit Arm, no
+ * pointer argument on the stack (the plane gradients, mr_raster.c) */
+static __attribute__((noinline)) uint32_t mr_udiv64_q_by(const mr_divisor *v, uint64_t n)
+{
+    uint32_t r;
+    return mr_udiv64_by(v, n, &r);
 }
 
 #if MR_HW_DIV32
@@ -474,8 +516,12 @@ uint64_t mr_udiv64(uint64_t n, uint64_t d, uint64_t *rem);
  * remainder above the quotient's 20 bits, and the digits of 12 and 8 bits
  * take N's bits 19..8 and 7..0, which are those of n << s mod 2^32. A
  * partial remainder below dn >> 12 gives the digit 0 (as in
- * mr_udiv64_by). The remainder (n mod d) 2^s shifts back. */
-static inline uint32_t mr_udiv32_q20_by(const mr_divisor *v, uint32_t n, uint32_t *rem)
+ * mr_udiv64_by). The remainder (n mod d) 2^s shifts back. Always inline
+ * (the edge walk's two divisions; measured: GCC's own choice, some calls
+ * inline and some out of line, varied with the setup's size and was more
+ * instructions on every Cortex-M0 case). */
+static inline __attribute__((always_inline)) uint32_t mr_udiv32_q20_by(const mr_divisor *v,
+                                                                      uint32_t n, uint32_t *rem)
 {
     const uint32_t s = v->s, l = n << s;
     uint32_t h = s >= 20u ? n << (s - 20u) : n >> (20u - s), q = 0;

@@ -871,21 +871,21 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
 {
     /* lower: a lower bound, dy < 0 (thr 0); else an upper one, dy > 0
      * (thr 1) */
-    int64_t dx = (int64_t)q->x_q4 - p->x_q4;
-    int64_t dy = (int64_t)q->y_q4 - p->y_q4;
 #if MR_SOFT_DIV
-    /* |dx|, |dy| < 2^16 and the row offsets < 2^20: int32 factors */
+    /* |dx|, |dy| < 2^16 and the row offsets < 2^20: int32 factors (and
+     * int32 differences of the uint16 coordinates, no 64-bit ones) */
+    const int32_t dx32 = (int32_t)q->x_q4 - (int32_t)p->x_q4;
+    const int32_t dy32 = (int32_t)q->y_q4 - (int32_t)p->y_q4;
     const int32_t fy = 16 * (int32_t)y + 8 - (int32_t)p->y_q4;
     const int32_t fx = 8 - (int32_t)p->x_q4;
-    int64_t D = lower ? -16 * dy : 16 * dy;
     /* without a hardware divide both divisions share D's normalization;
      * D = 16 |dy| is in [16, 2^20) (so mr_divisor_prep(D) is
-     * mr_divisor_of(D)) and |S| = 16 |dx| < 2^20 <= 2^20 D: the step is a
-     * 32-bit division with a quotient below 2^20 (mr_floor_div32_by, the
-     * same floor and remainder as floor_divmod_by) */
-    const uint32_t ud = (uint32_t)D;
-    const mr_divisor vd = mr_divisor_of(ud);
-    const int32_t dx32 = (int32_t)dx, dy32 = (int32_t)dy;
+     * mr_divisor_of(D), here mr_divisor_of20's) and |S| = 16 |dx| < 2^20
+     * <= 2^20 D: the step is a 32-bit division with a quotient below 2^20
+     * (mr_floor_div32_by, the same floor and remainder as floor_divmod_by) */
+    const uint32_t ud = (uint32_t)(lower ? -16 * dy32 : 16 * dy32);
+    const mr_divisor vd = mr_divisor_of20(ud);
+    const int64_t D = ud;
     uint32_t usr;
     e->sq = mr_floor_div32_by(&vd, lower ? -16 * dx32 : 16 * dx32, ud, &usr);
     e->sr = (int32_t)usr;
@@ -917,6 +917,8 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
     }
     e->r = (int32_t)r;
 #else
+    int64_t dx = (int64_t)q->x_q4 - p->x_q4;
+    int64_t dy = (int64_t)q->y_q4 - p->y_q4;
     /* |dx|, |dy| < 2^16 and the row offsets < 2^20: int32 factors */
     int64_t e0 = mr_smul64((int32_t)dx, 16 * (int32_t)y + 8 - p->y_q4) -
                  mr_smul64((int32_t)dy, 8 - (int32_t)p->x_q4);
@@ -959,8 +961,15 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
 
 /* The triangle's geometry shared by its planes. */
 typedef struct pgeo {
+#if MR_MUL32_ONLY
+    int32_t abx, aby, acx, acy; /* |.| < 2^16: no 64-bit copies */
+    int64_t area, half;
+#else
     int64_t abx, aby, acx, acy, area, half;
+#endif
+#if !MR_MUL32_ONLY
     uint64_t ox, oy; /* 16 xl + 8 - ax, 16 y0 + 8 - ay: P of the first value */
+#endif
     uint32_t sq;     /* the lower bound's step per row */
 #if MR_SOFT_DIV || MR_HW_DIV32
     mr_divisor av;   /* mr_divisor_prep(area), for plane_init's divisions */
@@ -970,6 +979,11 @@ typedef struct pgeo {
      * <= emax); ou, ov: the low words of ox >> 4, oy >> 4 (arithmetic, of
      * the signed values); ow, owy: ox & 15, oy & 15 (plane_init's t) */
     uint32_t emax, ou, ov, ow, owy;
+#endif
+#if MR_MUL32_ONLY && MR_SOFT_DIV
+    /* alim: area when av.dn != 0 (area < 2^31), else 0: U >> 32 < alim is
+     * grad_div32's and grad_div64's test of both */
+    uint32_t alim;
 #endif
 } pgeo;
 
@@ -995,22 +1009,46 @@ static inline uint64_t mul64_lo(uint64_t a, uint64_t b)
  * negations), otherwise mr_sdiv64 of the same dividend */
 static MR_SETUP_INLINE int64_t grad_div32(const pgeo *g, int32_t n, const int k)
 {
-    uint32_t u = n < 0 ? 0u - (uint32_t)n : (uint32_t)n, r;
+    uint32_t u = n < 0 ? 0u - (uint32_t)n : (uint32_t)n;
     uint64_t U = ((uint64_t)u << k) + (uint64_t)g->half;
-    if (g->av.dn != 0 && (uint32_t)(U >> 32) < (uint32_t)g->area) {
-        uint32_t q = mr_udiv64_by(&g->av, U, &r);
+    if ((uint32_t)(U >> 32) < g->alim) {
+        uint32_t q = mr_udiv64_q_by(&g->av, U);
         return n < 0 ? -(int64_t)q : (int64_t)q;
     }
     int64_t nk = (int64_t)n * ((int64_t)1 << k), rr;
     return mr_sdiv64(nk >= 0 ? nk + g->half : nk - g->half, g->area, &rr);
 }
+
+/* mr_sdiv64_by(&g->av, n +- half, area) (+ for n >= 0) for |n| < 2^62: the
+ * dividend's magnitude is |n| + half and its sign n's, so the same test
+ * and quotient (mr_udiv64_q_by: without the remainder), else the C
+ * quotient (mr_sdiv64) of the same dividend */
+static MR_SETUP_INLINE int64_t grad_div64(const pgeo *g, int64_t n)
+{
+    uint64_t U = (n < 0 ? 0u - (uint64_t)n : (uint64_t)n) + (uint64_t)g->half;
+    if ((U >> 32) < g->alim) {
+        uint32_t q = mr_udiv64_q_by(&g->av, U);
+        return n < 0 ? -(int64_t)q : (int64_t)q;
+    }
+    int64_t rr;
+    return mr_sdiv64(n >= 0 ? n + g->half : n - g->half, g->area, &rr);
+}
 #endif
 
 /* A plane's x gradient, its value at (xl, y0) (the first row's lower
  * bound) and its step to the next row's bound, gy + gx sq (mod 2^32). */
-static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *sto, int64_t fa,
-                                       int64_t fb, int64_t fc, int F, const pgeo *g,
-                                       int64_t bias, const int vbits)
+#if MR_MUL32_ONLY
+/* plane_init's vertex values and bias: the values are below 2^24 (c q)
+ * and fa 2^F + bias below 2^30 (depth: 65535 2^14 + 2^13), so int32 on
+ * targets with 32-bit products (no 64-bit copies); int64 elsewhere */
+typedef int32_t plane_val;
+#else
+typedef int64_t plane_val;
+#endif
+
+static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *sto, plane_val fa,
+                                       plane_val fb, plane_val fc, int F, const pgeo *g,
+                                       plane_val bias, const int vbits)
 {
     /* vbits: the values' differences are below 2^vbits in magnitude (the
      * caller's bound, a constant) */
@@ -1044,18 +1082,40 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
     (void)vbits;
 #endif
     {
+#if MR_MUL32_ONLY
+        /* db = bh 2^12 + bl with bl = db & 4095 in [0, 2^12) and bh = db >> 12
+         * (arithmetic) in [-2^12, 2^12) for |db| < 2^24, dc likewise: with the
+         * edge components below 2^16 in magnitude each product of a part is
+         * below 2^28, so the numerator's parts xh 2^12 + xl are int32
+         * (32-bit products, no 32x32->64 ones) */
+        const int32_t acy = (int32_t)g->acy, aby = (int32_t)g->aby, abx = (int32_t)g->abx,
+                      acx = (int32_t)g->acx;
+        const int32_t bh = db32 >> 12, bl = db32 & 4095, ch = dc32 >> 12, cl = dc32 & 4095;
+        const int32_t xh = bh * acy - ch * aby, xl = bl * acy - cl * aby;
+        const int32_t yh = ch * abx - bh * acx, yl = cl * abx - bl * acx;
+        nx = (int64_t)xh * ((int64_t)1 << (F + 16)) + (int64_t)xl * ((int64_t)1 << (F + 4));
+        ny = (int64_t)yh * ((int64_t)1 << (F + 16)) + (int64_t)yl * ((int64_t)1 << (F + 4));
+#else
         nx = (mr_smul64(db32, (int32_t)g->acy) - mr_smul64(dc32, (int32_t)g->aby)) * 16;
         ny = (mr_smul64(dc32, (int32_t)g->abx) - mr_smul64(db32, (int32_t)g->acx)) * 16;
         nx *= (int64_t)1 << F;
         ny *= (int64_t)1 << F;
+#endif
     }
 #if MR_SOFT_DIV || MR_HW_DIV32
     /* without a hardware divide, or without a 64-bit one, the planes share
      * the area's normalization (pgeo.av): mr_sdiv64_by gives div_pos's
      * quotients */
+#if MR_MUL32_ONLY && MR_SOFT_DIV
+    (void)half;
+    (void)area;
+    gx = grad_div64(g, nx);
+    gy = grad_div64(g, ny);
+#else
     int64_t r;
     gx = mr_sdiv64_by(&g->av, nx >= 0 ? nx + half : nx - half, area, &r);
     gy = mr_sdiv64_by(&g->av, ny >= 0 ? ny + half : ny - half, area, &r);
+#endif
 #else
     gx = div_pos(nx >= 0 ? nx + half : nx - half, area);
     gy = div_pos(ny >= 0 ? ny + half : ny - half, area);
@@ -1456,26 +1516,42 @@ static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_b
     }
 
     pgeo pg;
+#if MR_MUL32_ONLY
+    pg.abx = (int32_t)b->x_q4 - (int32_t)ax;
+    pg.aby = (int32_t)b->y_q4 - (int32_t)ay;
+    pg.acx = (int32_t)c->x_q4 - (int32_t)ax;
+    pg.acy = (int32_t)c->y_q4 - (int32_t)ay;
+#else
     pg.abx = (int64_t)b->x_q4 - ax;
     pg.aby = (int64_t)b->y_q4 - ay;
     pg.acx = (int64_t)c->x_q4 - ax;
     pg.acy = (int64_t)c->y_q4 - ay;
+#endif
     pg.area = area;
     pg.half = area / 2;
 #if MR_SOFT_DIV || MR_HW_DIV32
     pg.av = mr_divisor_prep(area);
 #endif
-    pg.ox = (uint64_t)(16 * (int64_t)t->L[0].q + 8 - ax);
-    pg.oy = (uint64_t)(16 * (int64_t)row0 + 8 - ay);
+#if MR_MUL32_ONLY && MR_SOFT_DIV
+    pg.alim = pg.av.dn != 0 ? (uint32_t)area : 0u;
+#endif
     pg.sq = (uint32_t)t->L[0].sq;
 #if MR_MUL32_ONLY
     {
+        /* ox = 16 q + 8 - ax: 16 q is a multiple of 16, so ox >> 4 = q +
+         * ((8 - ax) >> 4) (floors) and ox & 15 = (8 - ax) & 15; the low
+         * words of the sums mod 2^32 are those of the 64-bit values (oy
+         * likewise with row0, ay); ox and oy themselves are unused here */
+        const int32_t ux = 8 - (int32_t)ax, uy = 8 - (int32_t)ay;
         pg.emax = eor;
-        pg.ou = (uint32_t)((16 * (int64_t)t->L[0].q + 8 - ax) >> 4);
-        pg.ov = (uint32_t)((16 * (int64_t)row0 + 8 - ay) >> 4);
-        pg.ow = (uint32_t)pg.ox & 15u;
-        pg.owy = (uint32_t)pg.oy & 15u;
+        pg.ou = (uint32_t)t->L[0].q + (uint32_t)(ux >> 4);
+        pg.ov = (uint32_t)row0 + (uint32_t)(uy >> 4);
+        pg.ow = (uint32_t)ux & 15u;
+        pg.owy = (uint32_t)uy & 15u;
     }
+#else
+    pg.ox = (uint64_t)(16 * (int64_t)t->L[0].q + 8 - ax);
+    pg.oy = (uint64_t)(16 * (int64_t)row0 + 8 - ay);
 #endif
     uint32_t fl = rb->flags;
     int ztest = (fl & MR_RF_DEPTH_TEST) && rb->depth != NULL;

@@ -2,11 +2,12 @@
  * test_softdiv.c - the divisions for targets without a hardware divide
  * (MR_SOFT_DIV, mr_internal.h / mr_fixed.c) against the C division, on the
  * host: the reciprocal of mr_divisor_of for every one of its 2^15 inputs
- * (the bound the digit proof rests on), the digit step at the edges of its
+ * (the bound the digit proof rests on) and mr_divisor_of20 equal to it for
+ * every d in [16, 2^20), the digit step at the edges of its
  * range and at random, mr_udiv64_32, project's 1/w (mr_invw_soft), the
  * soft mr_sdiv64 and mr_sdiv64_by (prepared divisors, mr_divisor_x2),
  * the 32-bit divisions of quotients below 2^20 (mr_udiv32_q20_by,
- * mr_floor_div32_by).
+ * mr_floor_div32_by), mr_udiv64_q_by (with mr_udiv64_32's cases).
  */
 #define MR_SOFT_DIV 1 /* the soft routines, compiled here (the host core has none) */
 #include <stdint.h>
@@ -51,6 +52,10 @@ static void t_reciprocal(void)
             bad += v.s != (uint32_t)(30 - k) || v.dn != d << v.s;
         }
     }
+    for (uint32_t d = 16; d < 1u << 20; d++) { /* the edge walk's: every d */
+        mr_divisor v = mr_divisor_of(d), w = mr_divisor_of20(d);
+        bad += v.dn != w.dn || v.R != w.R || v.s != w.s;
+    }
     printf("  mr_divisor_of: reciprocal at most %d below floor(2^31 / D), bound 2\n", emax);
     MR_CHECK(bad == 0);
 }
@@ -80,10 +85,15 @@ static void t_digit(void)
     MR_CHECK(bad == 0);
 }
 
+/* mr_udiv64_32 and, for d < 2^31, mr_udiv64_q_by (the quotient alone) */
 static int check_udiv(uint64_t n, uint32_t d)
 {
-    uint32_t r, q = mr_udiv64_32(n, d, &r);
-    if (q == n / d && r == n % d)
+    uint32_t r, q = mr_udiv64_32(n, d, &r), q2 = q;
+    if (d < 0x80000000u) {
+        mr_divisor v = mr_divisor_of(d);
+        q2 = mr_udiv64_q_by(&v, n);
+    }
+    if (q == n / d && r == n % d && q2 == q)
         return 0;
     fprintf(stderr, "mr_udiv64_32(%llu, %u) = %u rem %u\n", (unsigned long long)n, d, q, r);
     return 1;
