@@ -2626,7 +2626,9 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                 break;
             }
             /* the step reads t again (tri_opaque), not holding the row's
-             * values read above across the pixel loop */
+             * values read above across the pixel loop (written out, not
+             * shared with tri_step_one: one helper for both changed
+             * tri_step_one's stores, +8 K on 1-row bands) */
             tri_st *tp = tri_opaque(t);
             {
                 int32_t q = tp->L[0].q + tp->L[0].sq, r = tp->L[0].r - tp->L[0].sr;
