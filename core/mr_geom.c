@@ -1039,9 +1039,10 @@ typedef struct draw_prep {
     int64_t W8, H8;           /* viewport width, height * 8 (<= 2^19) */
     uint16_t xmax, ymax;      /* largest x_q4, y_q4 */
     uint8_t xp_ok;            /* 3-component vertices, mr_matrix_clip_prep */
-    uint8_t keep_neg, keep_pos; /* face + 1 of a triangle whose window area
-                                   is negative / positive; 0: culled */
-    uint8_t two_side;         /* lit faces apart (bin[1] used) */
+    uint8_t keep_neg, keep_pos; /* lface + 1 of a triangle whose window area
+                                   is negative / positive (lface: its face
+                                   when lit faces are kept apart in bin[1],
+                                   else 0); 0: culled */
     uint8_t prov_last;        /* provoking vertex is the last */
     uint32_t rflags;          /* raster_flags() */
     const mr_q16_t *nptr;     /* normal array, when lit_arr */
@@ -1051,6 +1052,7 @@ typedef struct draw_prep {
     uint8_t normalize;        /* MR_NORMALIZE */
     uint8_t light_dir;        /* mr_light_all_directional() */
     uint8_t area32;           /* xmax, ymax <= 32767: 32-bit window areas */
+    uint8_t pass_all;         /* in_pass holds for every row span in [0, ymax] */
 #if MR_MUL32_ONLY
     /* xp's terms with m != 0 (row r: t[tn[r - 1]] .. t[tn[r] - 1], tn[-1]
      * = 0), when halves_ok: every term shift s and row shift f in
@@ -1062,6 +1064,10 @@ typedef struct draw_prep {
     uint8_t one_term;         /* halves_ok with one term per row: tn = 1, 2, 3, 4 */
     uint8_t nmat_zeros;       /* ctx->nmat has an element 0 (xform3_skip0) */
 #endif
+    /* last: the fields above stay within the short load offsets of
+     * Armv6-M */
+    int64_t light_base[2][3]; /* mr_light_dir_base(), when light_dir (face 1
+                                 with two-sided lighting only) */
 } draw_prep;
 
 static unsigned keep_code(const mr_ctx *ctx, int64_t area)
@@ -1079,9 +1085,12 @@ static void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
     dp->H8 = (int64_t)ctx->tgt.height_px * 8;
     dp->xmax = (uint16_t)(dp->W8 * 2 > 65535 ? 65535 : dp->W8 * 2);
     dp->ymax = (uint16_t)(dp->H8 * 2 > 65535 ? 65535 : dp->H8 * 2);
-    dp->keep_neg = (uint8_t)keep_code(ctx, -1);
-    dp->keep_pos = (uint8_t)keep_code(ctx, 1);
-    dp->two_side = (uint8_t)(MR_ENABLED(ctx, MR_LIGHTING) && ctx->st.two_side);
+    /* keep_code is face + 1 or 0; without two-sided lighting both faces
+     * bin lit face 0 */
+    int two_side = MR_ENABLED(ctx, MR_LIGHTING) && ctx->st.two_side;
+    unsigned kn = keep_code(ctx, -1), kp = keep_code(ctx, 1);
+    dp->keep_neg = (uint8_t)(kn != 0 && !two_side ? 1u : kn);
+    dp->keep_pos = (uint8_t)(kp != 0 && !two_side ? 1u : kp);
     dp->prov_last = ctx->st.provoking != MR_FIRST_VERTEX_CONVENTION;
     dp->rflags = raster_flags(ctx);
     dp->nptr = ctx->st.normal_ptr;
@@ -1090,7 +1099,15 @@ static void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
     dp->need_eye = (uint8_t)(dp->lit_arr && mr_light_needs_eye(ctx));
     dp->normalize = (uint8_t)MR_ENABLED(ctx, MR_NORMALIZE);
     dp->light_dir = (uint8_t)(dp->lit_arr && mr_light_all_directional(ctx));
+    if (dp->light_dir)
+        mr_light_dir_base(ctx, two_side ? 2 : 1, dp->light_base);
     dp->area32 = (uint8_t)(dp->xmax <= 32767 && dp->ymax <= 32767);
+    /* a span 0 <= ymin_q4 <= ymax_q4 <= ymax has r1 = (ymax_q4 + 8) >> 4
+     * >= 0 and r0 = (ymin_q4 - 8) >> 4 <= (ymax - 8) >> 4 (the shift is
+     * monotone): in_pass is true for it when pass_y0 <= 0 and
+     * (ymax - 8) >> 4 < pass_y1 (a pass of every row the viewport's
+     * vertices can reach). The pass stays the same for the whole draw. */
+    dp->pass_all = (uint8_t)(ctx->pass_y0 <= 0 && ((dp->ymax - 8) >> 4) < ctx->pass_y1);
 #if MR_MUL32_ONLY
     dp->halves_ok = dp->xp_ok;
     unsigned n = 0;
@@ -1270,7 +1287,7 @@ static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep
             normalize_q16(n);
         ctx->stats.vertices_lit++;
         if (dp->light_dir) {
-            mr_light_vertex_dir(ctx, n, lface, col);
+            mr_light_vertex_dir(ctx, n, lface, dp->light_base, col);
         } else {
             mr_q16_t eye[4] = {0, 0, 0, MR_Q16_ONE};
             if (dp->need_eye) {
@@ -1357,14 +1374,18 @@ MR_HOT int tri_fast(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e0,
     unsigned keep = area < 0 ? dp->keep_neg : area > 0 ? dp->keep_pos : 0u;
     if (keep == 0)
         return 0;
-    int ymin = pa->y_q4, ymax = pa->y_q4;
-    if (pb->y_q4 < ymin) ymin = pb->y_q4;
-    if (pb->y_q4 > ymax) ymax = pb->y_q4;
-    if (pc->y_q4 < ymin) ymin = pc->y_q4;
-    if (pc->y_q4 > ymax) ymax = pc->y_q4;
-    if (!in_pass(ctx, ymin, ymax))
-        return 0;
-    int lface = dp->two_side ? (int)keep - 1 : 0;
+    /* unclipped: y_q4 in [0, dp->ymax] (project_in, project), so a pass
+     * of all rows takes every span (dp->pass_all) */
+    if (!dp->pass_all) {
+        int ymin = pa->y_q4, ymax = pa->y_q4;
+        if (pb->y_q4 < ymin) ymin = pb->y_q4;
+        if (pb->y_q4 > ymax) ymax = pb->y_q4;
+        if (pc->y_q4 < ymin) ymin = pc->y_q4;
+        if (pc->y_q4 > ymax) ymax = pc->y_q4;
+        if (!in_pass(ctx, ymin, ymax))
+            return 0;
+    }
+    int lface = (int)keep - 1;
     uint16_t ia = bin_vertex_fast(ctx, dp, e0, x0, lface);
     uint16_t ib = bin_vertex_fast(ctx, dp, e1, x1, lface);
     uint16_t ic = bin_vertex_fast(ctx, dp, e2, x2, lface);

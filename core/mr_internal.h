@@ -855,11 +855,16 @@ void mr_light_vertex(const mr_ctx *ctx, const mr_q16_t eye[4],
  * pass any eye position. */
 int mr_light_needs_eye(const mr_ctx *ctx);
 /* 1 when every enabled light is directional without a spot cutoff and
- * the viewer is infinite: then mr_light_vertex_dir(ctx, n, back, out) gives
- * mr_light_vertex's colour (it needs no eye position). */
+ * the viewer is infinite: then mr_light_vertex_dir(ctx, n, back, base,
+ * out) gives mr_light_vertex's colour (it needs no eye
+ * position), base from mr_light_dir_base with the same state. */
 int mr_light_all_directional(const mr_ctx *ctx);
+/* base[face][c] for face < faces (1 or 2): 2^16 (scene[c] + the ambient
+ * products prod[face][0][c] of the enabled lights) of material face, Q32
+ * (the vertex-independent part of the colour sums) */
+void mr_light_dir_base(const mr_ctx *ctx, int faces, int64_t base[2][3]);
 void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n[3], int back,
-                         mr_q16_t out[4]);
+                         const int64_t base[2][3], mr_q16_t out[4]);
 
 /* ------------------------------------------------------------------ */
 /* Clipping (mr_clip.c)                                                 */
@@ -987,7 +992,11 @@ static inline int mr_bin_push(mr_ctx *ctx, unsigned kind, uint16_t v0, uint16_t 
                               uint16_t v2)
 {
     uint32_t pn = (uint32_t)ctx->bin_pn + 1u;
-    if (ctx->bin_full || !mr__bin_fits(ctx, ctx->bin_vn, pn)) {
+    /* mr__bin_fits(ctx, bin_vn, pn) without its vn <= bin_vcap: bin_vn
+     * is set only by mr_bin_reset (0) and by mr_bin_alloc_verts after
+     * that test, and bin_vcap only by mr_bin_reset, so it always holds */
+    if (ctx->bin_full || pn > ctx->bin_pcap ||
+        (uint32_t)ctx->bin_vn * MR_BIN_VERT_BYTES + pn * MR_BIN_PRIM_BYTES > ctx->bin_bytes) {
         ctx->bin_full = 1;
         return -1;
     }

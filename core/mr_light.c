@@ -106,6 +106,19 @@ static void mr__unit3(const int32_t d[3], mr_q30_t u[3])
     }
     /* 1/|d| = r * 2^(sh - 30), so d/|d| in Q30 = d * r * 2^sh. */
     r = mr_rsqrt64(sq, &sh);
+    if (sh < 0 && sh >= -62) {
+        /* the usual case: mr__scale_pow2 is mr_sat32 of the rounded
+         * shift v, and clamping mr_sat32(v) to [-2^30, 2^30] gives the
+         * clamp of v (mr_sat32 is monotone and leaves that range, inside
+         * int32, as it is): the clamp alone, in int64 */
+        const int s = -sh;
+        const int64_t half = (int64_t)1 << (s - 1);
+        for (i = 0; i < 3; i++) {
+            int64_t v = ((int64_t)d[i] * r + half) >> s;
+            u[i] = (mr_q30_t)(v > MR_Q30_ONE ? MR_Q30_ONE : v < -MR_Q30_ONE ? -MR_Q30_ONE : v);
+        }
+        return;
+    }
     for (i = 0; i < 3; i++) {
         int32_t c = mr__scale_pow2((int64_t)d[i] * r, sh);
         u[i] = c > MR_Q30_ONE ? MR_Q30_ONE : c < -MR_Q30_ONE ? -MR_Q30_ONE : c;
@@ -700,11 +713,37 @@ static inline void mr__light_result(int64_t acc0, int64_t acc1, int64_t acc2,
     out[3] = mr__clamp01(mat->diffuse[3]);
 }
 
+void mr_light_dir_base(const mr_ctx *ctx, int faces, int64_t base[2][3])
+{
+    const mr_state *st = &ctx->st;
+    for (int face = 0; face < faces; face++) {
+        const mr_material_state *mat = &st->material[face];
+        unsigned mask = (unsigned)(st->enables >> MR_LIGHT0) & ((1u << MR_MAX_LIGHTS) - 1u);
+        int64_t a0 = (int64_t)mat->scene[0] * 65536, a1 = (int64_t)mat->scene[1] * 65536;
+        int64_t a2 = (int64_t)mat->scene[2] * 65536;
+        for (const mr_light_state *L = st->light; mask != 0; L++, mask >>= 1) {
+            if ((mask & 1u) == 0)
+                continue;
+            const mr_q16_t *pr = &L->prod[face][0][0];
+            a0 += (int64_t)pr[0] * 65536;
+            a1 += (int64_t)pr[1] * 65536;
+            a2 += (int64_t)pr[2] * 65536;
+        }
+        base[face][0] = a0;
+        base[face][1] = a1;
+        base[face][2] = a2;
+    }
+}
+
 /* mr_light_vertex with every enabled light directional without a spot
  * and the infinite viewer: its loop with l = vp, h = half_inf and the
- * weight w = 1 (attenuation applies to positional lights only). */
+ * weight w = 1 (attenuation applies to positional lights only). The
+ * scene and ambient terms, the same for every vertex, come summed in
+ * base (mr_light_dir_base): the same int64 terms as the loop that added
+ * them per light, in another order, so the same sums (every partial sum
+ * of either order is at most the sum of the terms' magnitudes). */
 void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
-                         mr_q16_t out[4])
+                         const int64_t base[2][3], mr_q16_t out[4])
 {
     const mr_state *st = &ctx->st;
     const int face = back ? 1 : 0;
@@ -712,12 +751,9 @@ void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
     const mr_q16_t shin = mat->shininess;
     unsigned mask = (unsigned)(st->enables >> MR_LIGHT0) & ((1u << MR_MAX_LIGHTS) - 1u);
     int32_t n[3];
-    int64_t acc0, acc1, acc2; /* Q32 */
+    int64_t acc0 = base[face][0], acc1 = base[face][1], acc2 = base[face][2]; /* Q32 */
 
     mr__face_normal(n_in, back, n);
-    acc0 = (int64_t)mat->scene[0] * 65536;
-    acc1 = (int64_t)mat->scene[1] * 65536;
-    acc2 = (int64_t)mat->scene[2] * 65536;
     for (const mr_light_state *L = st->light; mask != 0; L++, mask >>= 1) {
         const mr_q16_t *pr;
         int64_t nl, nh;
@@ -725,9 +761,6 @@ void mr_light_vertex_dir(const mr_ctx *ctx, const mr_q16_t n_in[3], int back,
         if ((mask & 1u) == 0)
             continue;
         pr = &L->prod[face][0][0];
-        acc0 += (int64_t)pr[0] * 65536;
-        acc1 += (int64_t)pr[1] * 65536;
-        acc2 += (int64_t)pr[2] * 65536;
         nl = mr__dot3(n, L->vp);
         if (nl <= 0)
             continue;
