@@ -119,9 +119,19 @@ static void project(const mr_ctx *ctx, const mr_q16_t c[4], mr_pproj *p)
 }
 
 #if MR_SOFT_DIV
+/* mr_udiv64_by's last two digits (12 and 8 bits) from the partial
+ * remainder h = N >> 20 < dn and l = N mod 2^32: floor(N / dn) for
+ * N < 2^20 dn */
+static inline uint32_t udiv_n20(const mr_divisor *v, uint32_t h, uint32_t l)
+{
+    uint32_t q = mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
+    return q | mr_div_digit(v, &h, l & 0xFFu, 8);
+}
+
+#if !MR_MUL32_ONLY
 /* mr_udiv64_by(v, n) for a quotient below 2^20: its first digit (bits
  * 31..20) is 0, so the partial remainder after it is h 2^12 + (l >> 20)
- * (< dn, hence no overflow); the last two digits as there. */
+ * (< dn, hence no overflow), N = n 2^s; the last two digits as there. */
 static inline uint32_t udiv_q20(const mr_divisor *v, uint64_t n)
 {
     uint32_t h = (uint32_t)(n >> 32), l = (uint32_t)n;
@@ -129,10 +139,9 @@ static inline uint32_t udiv_q20(const mr_divisor *v, uint64_t n)
         h = (h << v->s) | (l >> (32u - v->s));
         l <<= v->s;
     }
-    h = (h << 12) | (l >> 20);
-    uint32_t q = mr_div_digit(v, &h, (l >> 8) & 0xFFFu, 12) << 8;
-    return q | mr_div_digit(v, &h, l & 0xFFu, 8);
+    return udiv_n20(v, (h << 12) | (l >> 20), l);
 }
+#endif
 #elif MR_HW_DIV32
 /* floor(n / d) for d < 2^32 prepared by mr_divisor_prep (v) and n < 2^32
  * d: one 32-bit divide for a 32-bit n, else mr_udiv64_norm (one digit
@@ -156,6 +165,33 @@ static inline __attribute__((always_inline)) void project_in(const mr_q16_t clip
                                                              uint16_t xmax, uint16_t ymax,
                                                              mr_pproj *p)
 {
+#if MR_SOFT_DIV && MR_MUL32_ONLY
+    /* udiv_q20's numerators N = n 2^s without a 64-bit shift, when both
+     * divisors are prepared (s >= 1, 2 w < 2^31; dn = w 2^s):
+     * x, y: n = u W8 + floor(w/2) with u = c + w or w - y in [0, 2 w],
+     * so U = u 2^s <= 2 dn < 2^32 and N = U W8 + floor(w/2) 2^s exactly
+     * (mr_proj_num; N < 2^20 dn < 2^51);
+     * z: n = (c + w) 65535 + w by 2 w (shift s - 1), so Uz = (c + w)
+     * 2^(s-1) <= dn < 2^31 and N = Uz 2^16 + t, t = dn/2 - Uz in
+     * [-2^30, 2^30] (mr_proj_numz, dn even as s >= 1): udiv_n20 takes
+     * the same N >> 20 and N mod 2^32 as udiv_q20, so the same quotients. */
+    const mr_divisor dv = mr_divisor_prep(w);
+    if (dv.s != 0) {
+        const mr_divisor dv2 = {dv.dn, dv.R, dv.s - 1u}; /* mr_divisor_x2 */
+        uint32_t uw = (uint32_t)w, s = dv.s, hs = (uw >> 1) << s;
+        uint32_t nx, ny;
+        uint32_t hx = mr_proj_num(((uint32_t)clip[0] + uw) << s, (uint32_t)W8 >> 3, hs, &nx);
+        uint32_t hy = mr_proj_num((uw - (uint32_t)clip[1]) << s, (uint32_t)H8 >> 3, hs, &ny);
+        uint32_t ux = udiv_n20(&dv, hx, nx), uy = udiv_n20(&dv, hy, ny);
+        p->x_q4 = (uint16_t)(ux > xmax ? xmax : ux);
+        p->y_q4 = (uint16_t)(uy > ymax ? ymax : uy);
+        uint32_t nz, hz = mr_proj_numz(((uint32_t)clip[2] + uw) << (s - 1u), dv.dn, &nz);
+        p->z16 = (uint16_t)udiv_n20(&dv2, hz, nz);
+        mr_invw(w, &dv, p);
+        return;
+    }
+    /* else w >= 2^30: mr_sdiv64_by below */
+#endif
     int64_t r, half = w / 2;
 #if MR_MUL32_ONLY || MR_HW_DIV32
     /* c + w and w - y in [0, 2^32 - 2] (w < 2^31), W8, H8 < 2^19: one
@@ -167,7 +203,7 @@ static inline __attribute__((always_inline)) void project_in(const mr_q16_t clip
 #endif
     /* one prepared divisor for the four quotients (project()) */
     mr_divisor dw = mr_divisor_prep(w), d2w = mr_divisor_x2(&dw);
-#if MR_SOFT_DIV
+#if MR_SOFT_DIV && !MR_MUL32_ONLY
     /* numerators >= 0 with quotients <= 2 W8, 2 H8 (< 2^20) and 65535:
      * udiv_q20, when both divisors are prepared (2 w < 2^31) */
     if (d2w.dn != 0) {
@@ -1205,16 +1241,17 @@ static __attribute__((noinline)) void clip_w1_halves(const draw_prep *dp, const 
         return;
     }
     for (int r = 0; r < 4; r++) {
-        uint64_t acc = (uint64_t)dp->xp.k[r];
+        /* acc = hi 2^32 + lo, the carry of the low halves' sum added */
+        uint32_t lo = (uint32_t)dp->xp.k[r], hi = (uint32_t)((uint64_t)dp->xp.k[r] >> 32);
         for (const clip_term *te = dp->t + dp->tn[r]; tp != te; tp++) {
             int64_t p = mr_smul64(tp->m, obj[tp->j]);
             uint32_t pl = (uint32_t)p, ph = (uint32_t)(p >> 32);
             unsigned sh = tp->s;
             uint32_t ql = (pl >> sh) | (ph << tp->ns);
             uint32_t qh = (uint32_t)((int32_t)ph >> sh);
-            acc += ((uint64_t)qh << 32) | ql;
+            lo += ql;
+            hi += qh + (lo < ql);
         }
-        uint32_t lo = (uint32_t)acc, hi = (uint32_t)(acc >> 32);
         unsigned f = dp->f[r];
         uint32_t rl = (lo >> f) | (hi << dp->nf[r]);
         int32_t rh = (int32_t)hi >> f;
@@ -1249,7 +1286,7 @@ static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep
      * [0, 2^32 - 2] stays itself, and a negative c + w wraps to at least
      * 2^31 + w > 2 w */
     uint32_t uw = (uint32_t)w, w2 = 2u * uw;
-    if (w > 0 && (uint32_t)clip[0] + uw <= w2 && (uint32_t)clip[1] + uw <= w2 &&
+    if (clip[3] > 0 && (uint32_t)clip[0] + uw <= w2 && (uint32_t)clip[1] + uw <= w2 &&
         (uint32_t)clip[2] + uw <= w2) {
 #else
     uint64_t w2 = (uint64_t)(2 * w);
@@ -1356,22 +1393,23 @@ MR_HOT int tri_fast(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e0,
         tri_entries(ctx, e0, e1, e2, x0, x1, x2);
         return 0;
     }
-    int64_t area;
+    unsigned keep;
 #if MR_MUL32_ONLY
     if (dp->area32) {
         /* coordinates in [0, 32767]: |d| <= 32767, each product < 2^30,
-         * their difference < 2^31 */
+         * their difference < 2^31; its sign tested in int32 */
         int32_t ax = pa->x_q4, ay = pa->y_q4;
-        area = ((int32_t)pb->x_q4 - ax) * ((int32_t)pc->y_q4 - ay) -
-               ((int32_t)pc->x_q4 - ax) * ((int32_t)pb->y_q4 - ay);
+        int32_t area = ((int32_t)pb->x_q4 - ax) * ((int32_t)pc->y_q4 - ay) -
+                       ((int32_t)pc->x_q4 - ax) * ((int32_t)pb->y_q4 - ay);
+        keep = area < 0 ? dp->keep_neg : area > 0 ? dp->keep_pos : 0u;
     } else
 #endif
     {
         int64_t ax = pa->x_q4, ay = pa->y_q4;
-        area = ((int64_t)pb->x_q4 - ax) * ((int64_t)pc->y_q4 - ay) -
-               ((int64_t)pc->x_q4 - ax) * ((int64_t)pb->y_q4 - ay);
+        int64_t area = ((int64_t)pb->x_q4 - ax) * ((int64_t)pc->y_q4 - ay) -
+                       ((int64_t)pc->x_q4 - ax) * ((int64_t)pb->y_q4 - ay);
+        keep = area < 0 ? dp->keep_neg : area > 0 ? dp->keep_pos : 0u;
     }
-    unsigned keep = area < 0 ? dp->keep_neg : area > 0 ? dp->keep_pos : 0u;
     if (keep == 0)
         return 0;
     /* unclipped: y_q4 in [0, dp->ymax] (project_in, project), so a pass

@@ -590,6 +590,33 @@ static inline mr_divisor mr_divisor_x2(const mr_divisor *v)
     return w;
 }
 
+/* Numerators of mr_geom.c's projection without a 64-bit multiplier:
+ * each returns N >> 20 and sets *l = N mod 2^32.
+ * mr_proj_num: N = 8 u wd + c for u, c < 2^32, wd < 2^16 (N < 2^52). u wd
+ * = uh wd 2^16 + ul wd with 16-bit halves uh, ul: both products below
+ * 2^32, their sum M < 2^48 in 32-bit halves with the low one's carry;
+ * 8 M + c likewise.
+ * mr_proj_numz: N = uz 2^16 + t, t = dn/2 - uz, for an even dn < 2^31 and
+ * uz <= dn (t in [-2^30, 2^30], N >= 0): N >> 16 = uz + floor(t / 2^16)
+ * (>= 0; the low 16 bits are t mod 2^16), so N >> 20 is it >> 4; N mod
+ * 2^32 = uz 2^16 + t mod 2^32. (tests/test_softdiv.c: both against the
+ * 64-bit values.) */
+static inline uint32_t mr_proj_num(uint32_t u, uint32_t wd, uint32_t c, uint32_t *l)
+{
+    uint32_t lo = (u & 0xFFFFu) * wd, mid = (u >> 16) * wd;
+    uint32_t ml = lo + (mid << 16), mh = (mid >> 16) + (ml < lo);
+    uint32_t nl = (ml << 3) + c, nh = ((mh << 3) | (ml >> 29)) + (nl < c);
+    *l = nl;
+    return (nh << 12) | (nl >> 20);
+}
+
+static inline uint32_t mr_proj_numz(uint32_t uz, uint32_t dn, uint32_t *l)
+{
+    int32_t t = (int32_t)((dn >> 1) - uz);
+    *l = (uz << 16) + (uint32_t)t;
+    return (uz + (uint32_t)(t >> 16)) >> 4;
+}
+
 /* The 1/w mantissa and exponent of project (mr_geom.c), 1 <= w < 2^31:
  * m = v >> e < 2^16 with v = floor(2^62 / w), e the bit length of v minus
  * 16. With 2^k <= w < 2^(k+1) and dn = w 2^s (s = 30 - k), v has 62 - k

@@ -245,6 +245,25 @@ static void t_div32_q20(void)
     MR_CHECK(bad == 0);
 }
 
+/* mr_proj_num and mr_proj_numz against their 64-bit values */
+static void t_proj_num(void)
+{
+    unsigned bad = 0;
+    for (unsigned i = 0; i < 2000000u; i++) {
+        uint32_t u = rnd_below(0xFFFFFFFFu) + (rnd32() & 1u), wd = rnd_below(0x10000u);
+        uint32_t c = rnd_below(0xFFFFFFFFu) + (rnd32() & 1u), l;
+        uint64_t n = 8u * (uint64_t)u * wd + c;
+        uint32_t h = mr_proj_num(u, wd, c, &l);
+        bad += h != (uint32_t)(n >> 20) || l != (uint32_t)n;
+        uint32_t dn = (rnd_below(0x40000000u) | 1u) << 1; /* even, < 2^31 */
+        uint32_t uz = i < 16u ? (i & 1u ? dn : 0u) : rnd_below(dn + 1u);
+        uint64_t nz = ((uint64_t)uz << 16) - uz + (dn >> 1);
+        h = mr_proj_numz(uz, dn, &l);
+        bad += h != (uint32_t)(nz >> 20) || l != (uint32_t)nz;
+    }
+    MR_CHECK(bad == 0);
+}
+
 int main(void)
 {
     MR_RUN(t_reciprocal);
@@ -253,5 +272,6 @@ int main(void)
     MR_RUN(t_invw);
     MR_RUN(t_sdiv64);
     MR_RUN(t_div32_q20);
+    MR_RUN(t_proj_num);
     return mr_test_end("test_softdiv");
 }
