@@ -815,6 +815,17 @@ static const span_fn mr_spans[MR_FMT_COUNT][4] = {MR_S0, MR_S1, MR_S2, MR_S3, MR
 #define MR_SETUP_INLINE inline __attribute__((always_inline))
 #endif
 
+/* MR_SETUP_UNROLL before a setup loop over the three colour channels:
+ * unrolled on 64-bit hosts, where GCC keeps them rolled (counter, indexed
+ * stores and spill reloads per channel; measured, x86-64 sphere1472
+ * -5.8 k instructions per full frame, -6.5 k in 1-row bands); elsewhere
+ * the compiler's choice (the Cortex-M code as tuned) */
+#if UINTPTR_MAX > 0xFFFFFFFFu && defined(__GNUC__) && !defined(__clang__)
+#define MR_SETUP_UNROLL _Pragma("GCC unroll 3")
+#else
+#define MR_SETUP_UNROLL
+#endif
+
 /* floor(a / b) with *rem = a - b floor(a / b) in [0, b), and a / b (C
  * truncation), for b > 0, through mr_sdiv64 (the C division, or an exact
  * 64/32 routine without a hardware divide) */
@@ -933,15 +944,17 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
         D = 16 * dy;
     }
     int64_t r, sr, sq = floor_divmod(S, D, &sr);
+    /* the step's fields first: stored apart from q, r (GCC otherwise
+     * packs the four into one vector store, eight instructions for four) */
+    e->sq = (int32_t)sq;
+    e->sr = (int32_t)sr;
+    e->D = (int32_t)D;
     if (lower) { /* q = ceil(N / D) = -floor(-N / D), N = q D - r */
         e->q = (int32_t)-floor_divmod(-N, D, &r);
     } else {
         e->q = (int32_t)floor_divmod(N, D, &r);
     }
     e->r = (int32_t)r;
-    e->sq = (int32_t)sq;
-    e->sr = (int32_t)sr;
-    e->D = (int32_t)D;
 #endif
 }
 
@@ -1117,8 +1130,11 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
     gy = mr_sdiv64_by(&g->av, ny >= 0 ? ny + half : ny - half, area, &r);
 #endif
 #else
-    gx = div_pos(nx >= 0 ? nx + half : nx - half, area);
-    gy = div_pos(ny >= 0 ? ny + half : ny - half, area);
+    /* nx + half or nx - half as nx plus a selected offset (-half the
+     * same for every plane of the triangle) */
+    const int64_t nhalf = -half;
+    gx = div_pos(nx + (nx >= 0 ? half : nhalf), area);
+    gy = div_pos(ny + (ny >= 0 ? half : nhalf), area);
 #endif
 #if MR_MUL32_ONLY && MR_SOFT_DIV
 grads:
@@ -1325,8 +1341,9 @@ typedef struct tri_st {
     uint32_t rflags;  /* raster flags it was set up with */
     int16_t next_row; /* first row not drawn yet */
     int16_t row1;     /* last row of the triangle */
-    uint8_t mode; /* 4 persp + 2 ztest + smooth (persp implies smooth) */
-    uint8_t smooth, persp, fidx;
+    /* 4 persp + 2 ztest + smooth (persp implies smooth); mode & 3 is the
+     * span function's index (mr_spans) */
+    uint8_t mode;
     /* Each side (lower bounds L, upper bounds H) walks one edge, L[0] /
      * H[0]. A side of two edges switches at the row of their shared
      * (middle) vertex, lsw / hsw (-1: no switch left), to L[1] / H[1]
@@ -1374,6 +1391,7 @@ static MR_SETUP_INLINE int persp_flat_enough_t(const mr_bvert *a, const mr_bvert
     if (qc > qmax) qmax = qc;
     uint32_t dc = 0;
     const uint8_t *ca = &a->r, *cb = &b->r, *cc = &c->r;
+    MR_SETUP_UNROLL
     for (int k = 0; k < 3; k++) {
         uint32_t lo = ca[k], hi = ca[k];
         if (cb[k] < lo) lo = cb[k];
@@ -1528,7 +1546,7 @@ static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_b
     pg.acy = (int64_t)c->y_q4 - ay;
 #endif
     pg.area = area;
-    pg.half = area / 2;
+    pg.half = (int64_t)((uint64_t)area >> 1); /* area / 2: area > 0 */
 #if MR_SOFT_DIV || MR_HW_DIV32
     pg.av = mr_divisor_prep(area);
 #endif
@@ -1568,27 +1586,24 @@ static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_b
     if (persp && persp_flat_enough(a, b, c))
 #endif
         persp = 0; /* affine: |perspective - affine| < 1/2 LSB (header) */
-    t->fidx = (uint8_t)((ztest ? 2 : 0) + (smooth ? 1 : 0));
-    if (mr_spans[rb->format][t->fidx] == 0)
+    const int fidx = (ztest ? 2 : 0) + (smooth ? 1 : 0);
+    if (mr_spans[rb->format][fidx] == 0)
         return 0;
-    t->smooth = (uint8_t)smooth;
-    t->persp = (uint8_t)persp;
-    t->mode = (uint8_t)(4 * persp + 2 * ztest + smooth);
+    t->mode = (uint8_t)(4 * persp + fidx);
     t->rflags = fl;
     t->next_row = (int16_t)row0;
     t->row1 = (int16_t)row1;
 
     plane_init(&t->gxz, &t->zl, &t->stz, a->z16, b->z16, c->z16, 14, &pg, 1 << 13, 16);
     const uint8_t *ca = &a->r, *cb = &b->r, *cc = &c->r;
-    t->gxq = t->ql = t->stq = 0;
     if (persp) {
         int emax = a->invw_e;
         if (b->invw_e > emax) emax = b->invw_e;
         if (c->invw_e > emax) emax = c->invw_e;
         int sa = emax - a->invw_e, sb = emax - b->invw_e, sc = emax - c->invw_e;
-        int64_t qa = sa > 15 ? 0 : a->invw_m >> sa;
-        int64_t qb = sb > 15 ? 0 : b->invw_m >> sb;
-        int64_t qc = sc > 15 ? 0 : c->invw_m >> sc;
+        int64_t qa = sa > 15 ? 0 : (int64_t)((uint32_t)a->invw_m >> sa);
+        int64_t qb = sb > 15 ? 0 : (int64_t)((uint32_t)b->invw_m >> sb);
+        int64_t qc = sc > 15 ? 0 : (int64_t)((uint32_t)c->invw_m >> sc);
         plane_init(&t->gxq, &t->ql, &t->stq, qa, qb, qc, 14, &pg, 0, 16);
 #if MR_MUL32_ONLY
         /* c q < 2^8 2^16: a 32-bit product (no 64-bit multiply call) */
@@ -1597,15 +1612,19 @@ static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_b
                        (int32_t)(cb[k] * (uint32_t)qb), (int32_t)(cc[k] * (uint32_t)qc), 6, &pg,
                        0, 24);
 #else
+        MR_SETUP_UNROLL
         for (int k = 0; k < 3; k++)
             plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k] * qa, cb[k] * qb, cc[k] * qc,
                        6, &pg, 0, 24);
 #endif
     } else if (smooth) {
+        t->gxq = t->ql = t->stq = 0;
+        MR_SETUP_UNROLL
         for (int k = 0; k < 3; k++)
             plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k], cb[k], cc[k], 16, &pg,
                        1 << 15, 8);
     } else {
+        t->gxq = t->ql = t->stq = 0;
         for (int k = 0; k < 3; k++)
             t->gxc[k] = t->cl[k] = t->stc[k] = 0;
     }
@@ -3177,9 +3196,9 @@ static void tri_rows(tri_st *t, const mr_rband *rb)
     }
 #else
     if (rb->format == MR_FMT_RGB565 && (t->mode & 2)) {
-        if (t->persp)
+        if (t->mode & 4u)
             MR_ROWS_565(t, rb, 1, 1, 1);
-        else if (t->smooth)
+        else if (t->mode & 1u)
             MR_ROWS_565(t, rb, 1, 1, 0);
         else
             MR_ROWS_565(t, rb, 1, 0, 0);
@@ -3187,11 +3206,11 @@ static void tri_rows(tri_st *t, const mr_rband *rb)
     }
 #endif
 #endif
-    span_fn fn = mr_spans[rb->format][t->fidx];
-    if (t->persp)
+    span_fn fn = mr_spans[rb->format][t->mode & 3u];
+    if (t->mode & 4u)
         tri_rows_t(t, rb, -1, 0, 1, 1, fn);
     else
-        tri_rows_t(t, rb, -1, 0, t->smooth, 0, fn);
+        tri_rows_t(t, rb, -1, 0, t->mode & 1u, 0, fn);
 }
 
 #if MR_ROWS_SPLIT
