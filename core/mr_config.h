@@ -79,7 +79,7 @@
  *     level of the build with 0 and of the default in every test scene
  *     (make test-persp-tol). Conformance PSNR against OSMesa is 0.1-0.3 dB
  *     lower in 3 of 37 scenes (lit_spec10 56.6 -> 56.3 dB). sphere1472:
- *     x86 -11 %, Cortex-M0 -14 % (docs/performance.md).
+ *     x86 -12 %, Cortex-M0 -15 % (docs/performance.md).
  *   0: never (every perspective triangle takes the exact path).
  * No code or RAM cost: it is the constant of one compare in the setup. */
 #ifndef MR_PERSP_FLAT_HALF_LSB
