@@ -3062,12 +3062,17 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
      * the span: late), after an empty asm with a memory clobber (no
      * instruction; the compiler cannot reuse the loads above): read
      * above, they were kept in stack copies, a store each, across the
-     * bound and the divisions */
-    __asm__("" ::: "memory");
-    c0s = t->cl[0];
-    c1s = t->cl[1];
-    c2s = t->cl[2];
-    q0 = t->ql;
+     * bound and the divisions (through tri_opaque instead: +11 K on 1-row
+     * bands) */
+#define MR_ROW1_RELOAD()                                                      \
+    do {                                                                      \
+        __asm__("" ::: "memory");                                             \
+        c0s = t->cl[0];                                                       \
+        c1s = t->cl[1];                                                       \
+        c2s = t->cl[2];                                                       \
+        q0 = t->ql;                                                           \
+    } while (0)
+    MR_ROW1_RELOAD();
 #endif
     int32_t q = (int32_t)q0;
     if (q < 1) q = 1;
@@ -3078,12 +3083,7 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
         int32_t n = hi - lo;
         if (n > 0) {
 #if MR_LANES64
-            /* read again after the divisions, as above */
-            __asm__("" ::: "memory");
-            c0s = t->cl[0];
-            c1s = t->cl[1];
-            c2s = t->cl[2];
-            q0 = t->ql;
+            MR_ROW1_RELOAD(); /* again after the divisions */
 #endif
             const uint32_t gxq = t->gxq;
             const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
@@ -3104,11 +3104,7 @@ static inline __attribute__((always_inline)) void row1_t(tri_st *t, const mr_rba
         return;
     }
 #if MR_LANES64
-    __asm__("" ::: "memory"); /* read again for the segments, as above */
-    c0s = t->cl[0];
-    c1s = t->cl[1];
-    c2s = t->cl[2];
-    q0 = t->ql;
+    MR_ROW1_RELOAD(); /* again for the segments */
     const uint32_t gxz = t->gxz;
 #endif
     const uint32_t gxq = t->gxq;
