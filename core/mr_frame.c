@@ -440,11 +440,14 @@ static uint32_t snap_walk(mr_ctx *ctx, int mode)
                 mask = (uint8_t)(mask | (1u << i));
         ctx->snap_lights = mask;
     }
-    for (int i = 0; i < MR_MAX_LIGHTS; i++) {
+    /* light 0 always (bit 0 of snap_lights is always set), a later one
+     * when it differs from the one before it */
+    pos = snap_piece(ctx, pos, &st->light[0], (uint32_t)sizeof(mr_light_state), mode);
+    for (int i = 1; i < MR_MAX_LIGHTS; i++) {
         if (ctx->snap_lights & (1u << i))
             pos = snap_piece(ctx, pos, &st->light[i], (uint32_t)sizeof(mr_light_state), mode);
         else if (mode == SNAP_LOAD)
-            st->light[i] = st->light[i - 1]; /* bit 0 is always set */
+            st->light[i] = st->light[i - 1];
     }
     return pos;
 }

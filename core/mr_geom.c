@@ -1112,7 +1112,7 @@ static unsigned keep_code(const mr_ctx *ctx, int64_t area)
     return face < 0 || culled(ctx, face) ? 0u : (unsigned)face + 1u;
 }
 
-static void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
+static MR_MAYBE_UNUSED void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
 {
     dp->vptr = ctx->st.vertex_ptr;
     dp->vstride = ctx->st.vertex_stride;
@@ -1490,9 +1490,9 @@ MR_HOT void tri_at(mr_ctx *ctx, const draw_prep *dp, arr_src *s, const uint16_t 
     }
 }
 
-static __attribute__((noinline)) unsigned tris_fast(mr_ctx *ctx, const draw_prep *dp,
-                                                    arr_src *s, unsigned count,
-                                                    const uint16_t *idx, unsigned first)
+static MR_MAYBE_UNUSED __attribute__((noinline)) unsigned tris_fast(
+    mr_ctx *ctx, const draw_prep *dp, arr_src *s, unsigned count, const uint16_t *idx,
+    unsigned first)
 {
     const unsigned n = count - count % 3u;
     /* every triangle counted here, once: tri() counts again the ones

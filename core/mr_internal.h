@@ -23,6 +23,10 @@
 #define MR_ASSERT(c) ((void)0)
 #endif
 
+/* A static function that some configurations (options, -Os) do not call:
+ * no -Wunused-function there, the same code where it is called. */
+#define MR_MAYBE_UNUSED __attribute__((unused))
+
 /* Record a GL-style error (keeps the first one). */
 static inline void mr_set_error(mr_ctx *ctx, int err)
 {
@@ -226,7 +230,11 @@ static inline uint64_t mr_umul64_fit(uint64_t a, uint64_t b)
  * a perspective segment end (mr_persp_rgb_t1, mr_softdiv.c) and the word
  * fill of the clear; the C code elsewhere (also under -O0 and -Os, where GCC
  * cannot always meet the register constraints), or with -DMR_ASM_T1=0.
- * Each makes the C code's stores / values exactly. */
+ * Each makes the C code's stores / values exactly. The pixel loop needs
+ * all eight low registers: a build that keeps the frame pointer
+ * (-fno-omit-frame-pointer takes r7; GCC reports "inconsistent operand
+ * constraints in an 'asm'") needs -DMR_ASM_T1=0 (make check-flags builds
+ * that combination). */
 #ifndef MR_ASM_T1
 #if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && defined(__OPTIMIZE__) && \
     !defined(__OPTIMIZE_SIZE__)
@@ -424,7 +432,7 @@ static inline uint32_t mr_udiv64_by(const mr_divisor *v, uint64_t n, uint32_t *r
 /* mr_udiv64_by's quotient alone, out of line (a copy in each object that
  * calls it): no remainder store and, with n in r2:r3 on 32-bit Arm, no
  * pointer argument on the stack (the plane gradients, mr_raster.c) */
-static __attribute__((noinline)) uint32_t mr_udiv64_q_by(const mr_divisor *v, uint64_t n)
+static MR_MAYBE_UNUSED __attribute__((noinline)) uint32_t mr_udiv64_q_by(const mr_divisor *v, uint64_t n)
 {
     uint32_t r;
     return mr_udiv64_by(v, n, &r);

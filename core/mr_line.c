@@ -541,7 +541,9 @@ void mr_line_draw(const mr_rband *rb, mr_ctx *ctx, const mr_bprim *p)
     uint32_t f = rb->flags;
     int ztest = (f & MR_RF_DEPTH_TEST) && !(f & MR_RF_2D) && rb->depth != NULL;
     int smooth = !(f & MR_RF_FLAT);
-    ldda z, cr, cg, cbl;
+    /* zeroed: GCC -O3 cannot see that each is read only under the flag
+     * that made it (-Wmaybe-uninitialized) */
+    ldda z = {0, 0, 0, 0}, cr = z, cg = z, cbl = z;
     if (ztest)
         ldda_init(&z, (int32_t)get16(r + MR_LR_ZA), (int32_t)get16(r + MR_LR_ZB), u, D);
     if (smooth) {

@@ -1697,7 +1697,7 @@ static inline __attribute__((always_inline)) void row_span(
  * move along the row to the new lower edge's bound, their steps to its
  * sq (st = gy + gx sq). A flat plane's gradients are 0 (tri_setup), so
  * every plane moves. */
-static __attribute__((noinline)) void tri_switch(tri_st *t, int y)
+static MR_MAYBE_UNUSED __attribute__((noinline)) void tri_switch(tri_st *t, int y)
 {
     if (y == t->lsw) {
         const edda *e = &t->L[1];
@@ -1723,7 +1723,7 @@ static __attribute__((noinline)) void tri_switch(tri_st *t, int y)
 /* Steps t to its next row (one-row visits): the row loop's step, on t.
  * Out of line: inlined, its loads of t would be merged with the row
  * loop's (dead) ones above the span and held across it. */
-static __attribute__((noinline)) void tri_step_one(tri_st *t)
+static MR_MAYBE_UNUSED __attribute__((noinline)) void tri_step_one(tri_st *t)
 {
     int32_t q = t->L[0].q + t->L[0].sq, r = t->L[0].r - t->L[0].sr;
     uint32_t zl = t->zl + t->stz, ql = t->ql + t->stq;

@@ -17,3 +17,12 @@ $(BUILD)/tests/check_core_symbols: tests/check_core_symbols.sh $(LIB) $(CHECK_M0
 		"$(CURDIR)/tests/check_core_symbols.sh" "$(CURDIR)/$(BUILD)/core" \
 		"$(CURDIR)/$(CHECK_M0)/core" "$(CURDIR)/$(CHECK_RV)/core" > $@ && chmod +x $@
 TEST_BINS += $(BUILD)/tests/check_core_symbols
+
+# The core under the project's warnings (CORE_WARN, nothing suppressed) at
+# -O0 .. -O3, -Os, -Og on Cortex-M0+/M3/M4F, RV32 and the host, and in the
+# targets' configurations (tests/check_flags.sh has the matrix): a board
+# that compiles core/*.c into its firmware with -Wall -Wextra -Werror
+# builds at any optimization level.
+.PHONY: check-flags
+check-flags:
+	$(Q)sh tests/check_flags.sh '$(CORE_WARN)' 2
