@@ -1367,6 +1367,15 @@ typedef struct tri_st {
 #endif
 } tri_st;
 
+/* MR_FLAT_SSE2: persp_flat_enough_t's colour spread by SSE2 byte min / max
+ * (64-bit x86 hosts; SSE2 is part of x86-64) */
+#if MR_LANES64 && defined(__SSE2__) && defined(__GNUC__)
+#define MR_FLAT_SSE2 1
+#include <emmintrin.h>
+#else
+#define MR_FLAT_SSE2 0
+#endif
+
 /* The triangle's q = 1/w values (the perspective path's, normalized to the
  * largest exponent) and colour spread are so small that affine colours
  * are within 1/2 LSB of the perspective-correct ones (see the header):
@@ -1389,6 +1398,21 @@ static MR_SETUP_INLINE int persp_flat_enough_t(const mr_bvert *a, const mr_bvert
     if (qc < qmin) qmin = qc;
     if (qb > qmax) qmax = qb;
     if (qc > qmax) qmax = qc;
+#if MR_FLAT_SSE2
+    /* the bytes r, g, b, invw_e of each vertex in one vector: per byte
+     * max - min, then the largest of bytes 0..2 in byte 0 (the shifts by
+     * 8 and 16 bring bytes 1 and 2 there, never byte 3) */
+    uint32_t wa, wb, wc;
+    __builtin_memcpy(&wa, &a->r, 4);
+    __builtin_memcpy(&wb, &b->r, 4);
+    __builtin_memcpy(&wc, &c->r, 4);
+    const __m128i va = _mm_cvtsi32_si128((int)wa), vb = _mm_cvtsi32_si128((int)wb),
+                  vc = _mm_cvtsi32_si128((int)wc);
+    const __m128i sp = _mm_sub_epi8(_mm_max_epu8(_mm_max_epu8(va, vb), vc),
+                                    _mm_min_epu8(_mm_min_epu8(va, vb), vc));
+    const __m128i m = _mm_max_epu8(_mm_max_epu8(sp, _mm_srli_epi32(sp, 8)), _mm_srli_epi32(sp, 16));
+    const uint32_t dc = (uint32_t)_mm_cvtsi128_si32(m) & 0xFFu;
+#else
     uint32_t dc = 0;
     const uint8_t *ca = &a->r, *cb = &b->r, *cc = &c->r;
     MR_SETUP_UNROLL
@@ -1400,6 +1424,7 @@ static MR_SETUP_INLINE int persp_flat_enough_t(const mr_bvert *a, const mr_bvert
         if (cc[k] > hi) hi = cc[k];
         if (hi - lo > dc) dc = hi - lo;
     }
+#endif
     /* dc <= 255, qmax - qmin < 2^16: the product fits 32 bits; the bound
      * dc dq / (4 qmin) < MR_PERSP_FLAT_HALF_LSB / 2 (mr_config.h) */
     return dc * (qmax - qmin) < 2u * MR_PERSP_FLAT_HALF_LSB * qmin;
@@ -2488,7 +2513,10 @@ __asm__(".syntax unified\n\t"
 
 /* t through a copy of the pointer the compiler cannot see through: what
  * is read through it is loaded again, not taken from a value read before
- * (kept in a register or a stack slot) */
+ * (kept in a register or a stack slot). The perspective loop assigns the
+ * copy back to t (t = tri_opaque(t)): the asm is not volatile, so copies
+ * of the same t are hoisted out of the loop, each in a register of its
+ * own (three on x86-64); written back, t stays one register. */
 static inline __attribute__((always_inline)) tri_st *tri_opaque(tri_st *t)
 {
     __asm__("" : "+r"(t));
@@ -2501,10 +2529,136 @@ static inline __attribute__((always_inline)) tri_st *tri_opaque(tri_st *t)
  * a load. */
 #define MR_ROW_PERSP_END(rl, u, n)                                            \
     do {                                                                      \
-        const tri_st *const tv_ = (rl) ? tri_opaque(t) : t;                   \
+        const tri_st *const tv_ = (rl) ? (t = tri_opaque(t)) : t;             \
         PERSP_END((u), (n), (rl) ? tv_->ql : q0, (rl) ? tv_->cl[0] : c0s,     \
                   (rl) ? tv_->cl[1] : c1s, (rl) ? tv_->cl[2] : c2s);          \
     } while (0)
+
+/* MR_ROW_PERSP_X86: x86-64 with the C division (neither MR_SOFT_DIV nor
+ * MR_HW_DIV32) and the z lanes: MR_ROW_DRAW(1)'s RGB565 depth-tested
+ * spans of one segment of 2 .. MR_PERSP_SEGMENT_PX pixels (n = hi - lo in
+ * [1, MR_PERSP_SEGMENT_PX)) by MR_ROW_PERSP_SEG1 (sphere: 1,336 of its
+ * 1,885 perspective rows; -12 K instructions per full frame) */
+#if defined(__x86_64__) && MR_LANES64 && !MR_SOFT_DIV && !MR_HW_DIV32 && MR_PERSP_SEGMENT_PX > 1
+#define MR_ROW_PERSP_X86 1
+#else
+#define MR_ROW_PERSP_X86 0
+#endif
+
+#if MR_ROW_PERSP_X86
+/* MR_PQ_CH(c, d, o): one channel of MR_ROW_PERSP_SEG1, with cq = the
+ * int32 at t + o (cl[k]) and g the one at t + o + 40 (gxc[k]): c =
+ * persp_col(cq, q), e = persp_col(cq + g n mod 2^32, qe), d = (e - c) /
+ * n (C truncation, seg_div; |e - c| < 2^24), c and d in the low words of
+ * their registers (a 32-bit move: zero above). persp_col's quotient plus
+ * 2^15 (|cq| 2^24 / q < 2^55: no idiv overflow) is clamped as by
+ * clamp_colour16 (MR_PQ_CLAMP): below 2^24 as unsigned it stays, else it
+ * is 0 when negative and 2^24 - 1 otherwise, ~(v >> 63) & (2^24 - 1)
+ * (checked against clamp_colour16 of the C quotient on 2 * 10^7 random
+ * and edge (cq, q) pairs, q >= 1, cq = -2^31 included). */
+#define MR_PQ_CLAMP                                                           \
+    "cmp $0xffffff, %%rax\n\t"                                                \
+    "jbe 1f\n\t"                                                              \
+    "sar $63, %%rax\n\t"                                                      \
+    "not %%eax\n\t"                                                           \
+    "and $0xffffff, %%eax\n"                                                  \
+    "1:\n\t"
+#define MR_PQ_CH(c, d, o)                                                     \
+    "movslq " o "(%[t]), %%rax\n\t"                                           \
+    "shl $24, %%rax\n\t"                                                      \
+    "cqto\n\t"                                                                \
+    "idiv %[q]\n\t"                                                           \
+    "add $0x8000, %%rax\n\t"                                                  \
+    MR_PQ_CLAMP                                                               \
+    "mov %%eax, %k[" c "]\n\t"                                                \
+    "mov %k[n], %%eax\n\t"                                                    \
+    "imul " o "+40(%[t]), %%eax\n\t"                                          \
+    "add " o "(%[t]), %%eax\n\t"                                              \
+    "cltq\n\t"                                                                \
+    "shl $24, %%rax\n\t"                                                      \
+    "cqto\n\t"                                                                \
+    "idiv %[qe]\n\t"                                                          \
+    "add $0x8000, %%rax\n\t"                                                  \
+    MR_PQ_CLAMP                                                               \
+    "sub %k[" c "], %%eax\n\t"                                                \
+    "cltd\n\t"                                                                \
+    "idiv %k[n]\n\t"                                                          \
+    "mov %%eax, %k[" d "]\n\t"
+
+/* the offsets MR_ROW_PERSP_SEG1's assembly uses */
+typedef char mr_persp_x86_layout[(offsetof(tri_st, zl) == 100 && offsetof(tri_st, cl) == 104 &&
+                                  offsetof(tri_st, ql) == 116 && offsetof(tri_st, gxc) == 144 &&
+                                  offsetof(tri_st, gxq) == 156)
+                                     ? 1
+                                     : -1];
+
+/* MR_ROW_PERSP_SEG1(): MR_ROW_DRAW(1)'s RGB565 depth-tested span of 2 ..
+ * MR_PERSP_SEGMENT_PX pixels, n = hi - lo in [1, MR_PERSP_SEGMENT_PX),
+ * from the plane values in t (read by the assembly: "m"(*t)): the colours
+ * at lo and their steps to lo + n as MR_ROW_DRAW's PERSP_RGB and
+ * PERSP_END (the same integers: q = ql and qe = ql + gxq n mod 2^32, each
+ * clamped to >= 1, persp_col's 64-bit quotient and clamp per channel,
+ * seg_div's quotient), one channel after the other, then span_px's z
+ * lanes of them: y = zl_y(zl, c0, c1), x = zl_x(zl, c2), dy = zl_dy(gxz,
+ * d0, d1), dx = zl_dx(gxz, d2, dy) (dz50 = zl_dy(gxz, 0, 0) and dz14 =
+ * zl_dx(gxz, 0, 0) the step parts of gxz; zl_dx's f by one compare with
+ * 2^64 - 2^49 - 1 and a subtract with borrow), and px565_zl. (GCC's code
+ * for the C kept the start colours on the stack across the end's
+ * divisions and rebuilt their zero extensions for the lanes.) */
+#define MR_ROW_PERSP_SEG1()                                                   \
+    do {                                                                      \
+        uint64_t c0_, c1_, c2_, d0_, d1_, d2_, q_, qe_;                       \
+        const uint64_t n_ = (uint32_t)(hi - lo);                              \
+        __asm__("mov $1, %%eax\n\t"                                           \
+                "movslq 116(%[t]), %[q]\n\t"                                  \
+                "test %k[q], %k[q]\n\t"                                       \
+                "cmovle %%rax, %[q]\n\t"                                      \
+                "mov %k[n], %k[qe]\n\t"                                       \
+                "imul 156(%[t]), %k[qe]\n\t"                                  \
+                "add 116(%[t]), %k[qe]\n\t"                                   \
+                "test %k[qe], %k[qe]\n\t"                                     \
+                "cmovle %%eax, %k[qe]\n\t"                                    \
+                "movslq %k[qe], %[qe]\n\t"                                    \
+                MR_PQ_CH("c0", "d0", "104")                                   \
+                MR_PQ_CH("c1", "d1", "108")                                   \
+                MR_PQ_CH("c2", "d2", "112")                                   \
+                /* y (in q) = zl_y(z, c0, c1), x (in qe) = zl_x(z, c2) */     \
+                "mov 100(%[t]), %k[qe]\n\t"                                   \
+                "mov %[qe], %[q]\n\t"                                         \
+                "shl $50, %[q]\n\t"                                           \
+                "shr $14, %k[qe]\n\t"                                         \
+                "shl $24, %[c0]\n\t"                                          \
+                "or %[c0], %[q]\n\t"                                          \
+                "or %[c1], %[q]\n\t"                                          \
+                "shl $21, %[c2]\n\t"                                          \
+                "or %[c2], %[qe]\n\t"                                         \
+                /* dy (in d0) = zl_dy(gxz, d0, d1) */                         \
+                "movslq %k[d0], %[d0]\n\t"                                    \
+                "shl $24, %[d0]\n\t"                                          \
+                "add %[dz50], %[d0]\n\t"                                      \
+                "movslq %k[d1], %[d1]\n\t"                                    \
+                "add %[d1], %[d0]\n\t"                                        \
+                /* dx (in d2) = zl_dx(gxz, d2, dy) */                         \
+                "movslq %k[d2], %[d2]\n\t"                                    \
+                "shl $21, %[d2]\n\t"                                          \
+                "add %[dz14], %[d2]\n\t"                                      \
+                "movabs $0xfffdffffffffffff, %%rax\n\t"                       \
+                "cmp %[d0], %%rax\n\t"                                        \
+                "sbb $0, %[d2]"                                               \
+                : [c0] "=&r"(c0_), [c1] "=&r"(c1_), [c2] "=&r"(c2_),          \
+                  [d0] "=&r"(d0_), [d1] "=&r"(d1_), [d2] "=&r"(d2_),          \
+                  [q] "=&r"(q_), [qe] "=&r"(qe_)                              \
+                : [t] "r"(t), [n] "r"(n_), [dz50] "rm"(dz50),                 \
+                  [dz14] "rm"(dz14), "m"(*t)                                  \
+                : "rax", "rdx", "cc");                                        \
+        uint64_t my_ = ((uint64_t)0x1Fu << 43) | ((uint64_t)0x3Fu << 18);     \
+        __asm__("" : "+r"(my_));                                              \
+        px565_zl((uint16_t *)(void *)crow + hi + 1, zrow + hi + 1,            \
+                 (intptr_t)lo - hi - 1, q_, d0_, qe_, d2_, my_, 1);           \
+    } while (0)
+#else
+#define MR_ROW_PERSP_SEG1() ((void)0)
+#endif
 
 /* MR_ROW_DRAW(rl): row y's span(s), pixels lo .. min(hi, W1) with the
  * plane values z, q0, c0s..c2s at (lo, y) (a macro on the locals of
@@ -2527,15 +2681,27 @@ static inline __attribute__((always_inline)) tri_st *tri_opaque(tri_st *t)
                 else                                                          \
                     row_span(fmt, ztest, smooth, fn, &s, crow, zrow, lo, hi, y,\
                              z, gxz, pr, pg, pb, 0, 0, 0);                    \
+            } else if ((rl) && MR_ROW_PERSP_X86 && fmt == MR_FMT_RGB565 &&    \
+                       ztest &&                                               \
+                       (uint32_t)(hi - lo - 1) < MR_PERSP_SEGMENT_PX - 1u) {  \
+                MR_ROW_PERSP_SEG1();                                          \
             } else {                                                          \
                 /* Perspective: exact colour at segment ends, linear inside.  \
                  * The q and c*q values at covered pixels lie within 2^31     \
                  * (vertex values < 2^30 plus gradient rounding), so their    \
                  * 32-bit sums are the exact plane values. */                 \
-                int32_t q = (int32_t)q0;                                      \
+                /* rl: the row's values read from t here, after the       \
+                 * dispatch (not above it, where they were held across       \
+                 * MR_ROW_PERSP_SEG1's branch) */                            \
+                const tri_st *const tr_ = (rl) ? (t = tri_opaque(t)) : t;     \
+                const uint32_t q0r = (rl) ? tr_->ql : q0;                     \
+                const uint32_t c0r = (rl) ? tr_->cl[0] : c0s;                 \
+                const uint32_t c1r = (rl) ? tr_->cl[1] : c1s;                 \
+                const uint32_t c2r = (rl) ? tr_->cl[2] : c2s;                 \
+                int32_t q = (int32_t)q0r;                                     \
                 if (q < 1) q = 1;                                             \
                 int32_t c0, c1, c2;                                           \
-                PERSP_RGB(c0, c1, c2, q, c0s, c1s, c2s);                      \
+                PERSP_RGB(c0, c1, c2, q, c0r, c1r, c2r);                      \
                 int32_t dr = 0, dg = 0, db = 0;                               \
                 if (hi - lo < MR_PERSP_SEGMENT_PX) {                          \
                     /* one segment (the loop below, unrolled) */              \
@@ -2545,11 +2711,11 @@ static inline __attribute__((always_inline)) tri_st *tri_opaque(tri_st *t)
                         MR_ROW_PERSP_END(rl, (uint32_t)n, n);                 \
                     }                                                         \
                     row_span(fmt, ztest, 1, fn, &s, crow, zrow, lo, hi, y,    \
-                             (rl) ? tri_opaque(t)->zl : z,                    \
+                             (rl) ? (t = tri_opaque(t))->zl : z,              \
                              gxz, (uint32_t)c0, (uint32_t)c1, (uint32_t)c2,   \
                              (uint32_t)dr, (uint32_t)dg, (uint32_t)db);       \
                 } else {                                                      \
-                    uint32_t zs = z;                                          \
+                    uint32_t zs = (rl) ? tr_->zl : z;                         \
                     for (int32_t x = lo;;) {                                  \
                         int32_t xe = x + MR_PERSP_SEGMENT_PX;                 \
                         int last = xe > hi;                                   \
@@ -2607,6 +2773,9 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     uint32_t stc0 = t->stc[0], stc1 = t->stc[1], stc2 = t->stc[2];
     const uint32_t gxz = t->gxz, gxq = t->gxq;
     const uint32_t gxc0 = t->gxc[0], gxc1 = t->gxc[1], gxc2 = t->gxc[2];
+#if MR_ROW_PERSP_X86
+    const uint64_t dz50 = zl_dy(gxz, 0, 0), dz14 = zl_dx(gxz, 0, 0); /* MR_ROW_PERSP_SEG1's */
+#endif
     /* one edge walked per side; the second one of a side from its row */
     int32_t l0q = t->L[0].q, l0r = t->L[0].r;
     int32_t l0sq = t->L[0].sq, l0sr = t->L[0].sr, l0D = t->L[0].D;
@@ -2648,7 +2817,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
              * values read above across the pixel loop (written out, not
              * shared with tri_step_one: one helper for both changed
              * tri_step_one's stores, +8 K on 1-row bands) */
-            tri_st *tp = tri_opaque(t);
+            tri_st *tp = t = tri_opaque(t);
             {
                 int32_t q = tp->L[0].q + tp->L[0].sq, r = tp->L[0].r - tp->L[0].sr;
                 uint32_t zn = tp->zl + tp->stz, qn = tp->ql + tp->stq;
@@ -2671,7 +2840,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
                 tp->cl[2] = n2;
                 /* q and r stored through different pointers: paired, they
                  * are made as one vector (-4.4 K on the sphere) */
-                tp = tri_opaque(tp);
+                tp = t = tri_opaque(tp);
                 tp->L[0].r = r;
                 int32_t hq = tp->H[0].q + tp->H[0].sq, hr = tp->H[0].r + tp->H[0].sr;
                 if (hr >= tp->H[0].D) {
