@@ -877,8 +877,8 @@ typedef struct edda {
     int32_t q, r, sq, sr, D;
 } edda;
 
-static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert *q, int y,
-                                      const int lower)
+static MR_SETUP_INLINE void edda_init_c(edda *e, const mr_bvert *p, const mr_bvert *q, int y,
+                                        const int lower)
 {
     /* lower: a lower bound, dy < 0 (thr 0); else an upper one, dy > 0
      * (thr 1) */
@@ -958,6 +958,256 @@ static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert
 #endif
 }
 
+#if MR_ASM_T1 && MR_SOFT_DIV && MR_MUL32_ONLY
+/* Armv6-M: edda_init in Thumb-1 assembly (mr_edda_lo_t1: a lower bound,
+ * dy < 0; mr_edda_hi_t1: an upper one, dy > 0) with edda_init's integers
+ * where its 32-bit path applies, else 0 returned (edda_init_c then does
+ * the edge). With dx' = -+dx, dy' = -+dy (lower: -, so dy' > 0), fy =
+ * 16 y + 8 - p.y and fx = 8 - p.x, the test
+ *   (dx' + 2^15 - 1) | (dy' + 2^15 - 1) | (fy + 2^15 - 1) | (fx + 2^15 - 1) < 2^16
+ * holds exactly when all four are in [-2^15 + 1, 2^15] (a negative sum
+ * is a large unsigned one). Then each product of e' = dx' fy - dy' fx
+ * (= -e0 for a lower bound, e0 for an upper one) is in [-2^15 (2^15 - 1),
+ * 2^30], so |e'| <= 2^31 - 2^15 and x = -e' = e0 (lower) or e' - 1 =
+ * e0 - 1 (upper) is exact in int32. The C test is tighter (each below
+ * 2^15 in magnitude) and sends the few others to its 64-bit division:
+ * the same exact floor either way. D = 16 dy', its divisor as
+ * mr_divisor_of20's (steps of 8, 4, 2 and 1 from d 2^11, R as
+ * mr_divisor_norm with mr_rcp_tab indexed by dn >> 22, in [256, 512),
+ * from mr_rcp_tab - 512); the step S = 16 dx' and then x, when (|x| >>
+ * 20) < D, by mr_floor_div32_by: mr_udiv32_q20_by's digits, h = N >> 20
+ * of N = u 2^s (s in [11, 26]) as (u >> (32 - s)) 2^12 + ((u 2^s) mod
+ * 2^32) >> 20, its zero digit skipped for h < dn >> 12 as there; a
+ * negative quotient's floor one lower with the remainder D - r (a step
+ * with -D <= S < D without the division: sq = 0, sr = S for S >= 0, else
+ * sq = -1, sr = S + D); q negated for a lower bound. AAPCS: r0 = e, r1 = p, r2 = q (mr_bvert: x_q4 at 0,
+ * y_q4 at 2), r3 = y; r4-r7 pushed; a 12-byte frame: e, x, S. */
+int mr_edda_lo_t1(edda *e, const mr_bvert *p, const mr_bvert *q, int y);
+int mr_edda_hi_t1(edda *e, const mr_bvert *p, const mr_bvert *q, int y);
+typedef char mr_edda_t1_layout[(offsetof(edda, q) == 0 && offsetof(edda, r) == 4 &&
+                                offsetof(edda, sq) == 8 && offsetof(edda, sr) == 12 &&
+                                offsetof(edda, D) == 16 && offsetof(mr_bvert, x_q4) == 0 &&
+                                offsetof(mr_bvert, y_q4) == 2)
+                                   ? 1
+                                   : -1];
+/* floor(u / D) for u = r6 < 2^20 D: q in r1, the remainder in r6; r2 =
+ * D, r3 = dn, r4 = s, r5 = R kept; r0, r7 clobbered. The first digit,
+ * mostly 0 (skipped), computed out of line when not (MR_ED_T1_D1, after
+ * the function's returns; ID names the instance) */
+#define MR_ED_T1_DIV(ID)                                                       \
+    "movs  r7, r6\n\t"                                                         \
+    "lsls  r7, r4\n\t"                                                         \
+    "movs  r1, #32\n\t"                                                        \
+    "subs  r1, r1, r4\n\t"                                                     \
+    "lsrs  r6, r1\n\t"                                                         \
+    "lsls  r6, r6, #12\n\t"                                                    \
+    "lsrs  r0, r7, #20\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "lsls  r7, r7, #12\n\t"                                                    \
+    "lsrs  r0, r3, #12\n\t"                                                    \
+    "cmp   r6, r0\n\t"                                                         \
+    "blo   7f\n\t"                                                             \
+    "b     .Led1_" ID "\n"                                                     \
+    "7:\n\t"                                                                   \
+    "lsls  r6, r6, #12\n\t"                                                    \
+    "lsrs  r0, r7, #20\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "movs  r1, #0\n"                                                           \
+    ".Led1r_" ID ":\n\t"                                                       \
+    "lsrs  r0, r6, #15\n\t"                                                    \
+    "muls  r0, r5\n\t"                                                         \
+    "lsrs  r0, r0, #23\n\t"                                                    \
+    "lsls  r6, r6, #8\n\t"                                                     \
+    "lsls  r7, r7, #12\n\t"                                                    \
+    "lsrs  r7, r7, #24\n\t"                                                    \
+    "orrs  r6, r7\n\t"                                                         \
+    "movs  r7, r0\n\t"                                                         \
+    "muls  r7, r3\n\t"                                                         \
+    "subs  r6, r6, r7\n\t"                                                     \
+    "cmp   r6, r3\n\t"                                                         \
+    "blo   3f\n\t"                                                             \
+    "subs  r6, r6, r3\n\t"                                                     \
+    "adds  r0, #1\n"                                                           \
+    "3:\n\t"                                                                   \
+    "orrs  r1, r0\n\t"                                                         \
+    "lsrs  r6, r4\n\t"
+/* the first digit when h >= dn >> 12: q's bits 19..8 into r1 */
+#define MR_ED_T1_D1(ID)                                                        \
+    ".Led1_" ID ":\n\t"                                                        \
+    "lsrs  r1, r6, #15\n\t"                                                    \
+    "muls  r1, r5\n\t"                                                         \
+    "lsrs  r1, r1, #19\n\t"                                                    \
+    "lsls  r6, r6, #12\n\t"                                                    \
+    "lsrs  r0, r7, #20\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "movs  r0, r1\n\t"                                                         \
+    "muls  r0, r3\n\t"                                                         \
+    "subs  r6, r6, r0\n\t"                                                     \
+    "cmp   r6, r3\n\t"                                                         \
+    "blo   3f\n\t"                                                             \
+    "subs  r6, r6, r3\n\t"                                                     \
+    "adds  r1, #1\n"                                                           \
+    "3:\n\t"                                                                   \
+    "lsls  r1, r1, #8\n\t"                                                     \
+    "b     .Led1r_" ID "\n\t"
+/* the floor of the signed dividend at [sp, #off]: (q, r) = (r1, r6), for a
+ * negative one r == 0 ? (-q, 0) : (-q - 1, D - r) */
+#define MR_ED_T1_FLOOR(off)                                                    \
+    "ldr   r0, [sp, #" off "]\n\t"                                             \
+    "cmp   r0, #0\n\t"                                                         \
+    "bge   5f\n\t"                                                             \
+    "mvns  r1, r1\n\t"                                                         \
+    "cmp   r6, #0\n\t"                                                         \
+    "bne   6f\n\t"                                                             \
+    "adds  r1, #1\n\t"                                                         \
+    "b     5f\n"                                                               \
+    "6:\n\t"                                                                   \
+    "subs  r6, r2, r6\n"                                                       \
+    "5:\n\t"
+/* name; the differences (dx' in r6, dy' in r7 from p.x r4, p.y r5, q.x
+ * r6, q.y r7); x from e' in r3; the quotient's sign */
+#define MR_ED_T1_FN(name, DIFF, XOP, QNEG)                                     \
+    ".pushsection .text." name ",\"ax\",%progbits\n\t"                         \
+    ".balign 2\n\t"                                                            \
+    ".global " name "\n\t"                                                     \
+    ".hidden " name "\n\t"                                                     \
+    ".type " name ", %function\n\t"                                            \
+    ".thumb_func\n" name ":\n\t"                                               \
+    "push  {r4, r5, r6, r7, lr}\n\t"                                           \
+    "sub   sp, #12\n\t"                                                        \
+    "str   r0, [sp, #0]\n\t"                                                   \
+    "ldrh  r4, [r1, #0]\n\t"                                                   \
+    "ldrh  r5, [r1, #2]\n\t"                                                   \
+    "ldrh  r6, [r2, #0]\n\t"                                                   \
+    "ldrh  r7, [r2, #2]\n\t" DIFF                                              \
+    "lsls  r3, r3, #4\n\t"                                                     \
+    "adds  r3, #8\n\t"                                                         \
+    "subs  r3, r3, r5\n\t"                                                     \
+    "movs  r5, #8\n\t"                                                         \
+    "subs  r5, r5, r4\n\t"                                                     \
+    "ldr   r4, =0x7FFF\n\t"                                                    \
+    "adds  r0, r6, r4\n\t"                                                     \
+    "adds  r1, r7, r4\n\t"                                                     \
+    "orrs  r0, r1\n\t"                                                         \
+    "adds  r1, r3, r4\n\t"                                                     \
+    "orrs  r0, r1\n\t"                                                         \
+    "adds  r1, r5, r4\n\t"                                                     \
+    "orrs  r0, r1\n\t"                                                         \
+    "lsrs  r0, r0, #16\n\t"                                                    \
+    "beq   8f\n\t"                                                             \
+    "b     9f\n"                                                               \
+    "8:\n\t"                                                                   \
+    "muls  r3, r6\n\t"                                                         \
+    "muls  r5, r7\n\t"                                                         \
+    "subs  r3, r3, r5\n\t" XOP                                                 \
+    "str   r3, [sp, #4]\n\t"                                                   \
+    "lsls  r2, r7, #4\n\t"                                                     \
+    "lsls  r3, r7, #15\n\t"                                                    \
+    "movs  r4, #11\n\t"                                                        \
+    "lsrs  r0, r3, #23\n\t"                                                    \
+    "bne   1f\n\t"                                                             \
+    "lsls  r3, r3, #8\n\t"                                                     \
+    "adds  r4, #8\n"                                                           \
+    "1:\n\t"                                                                   \
+    "lsrs  r0, r3, #27\n\t"                                                    \
+    "bne   1f\n\t"                                                             \
+    "lsls  r3, r3, #4\n\t"                                                     \
+    "adds  r4, #4\n"                                                           \
+    "1:\n\t"                                                                   \
+    "lsrs  r0, r3, #29\n\t"                                                    \
+    "bne   1f\n\t"                                                             \
+    "lsls  r3, r3, #2\n\t"                                                     \
+    "adds  r4, #2\n"                                                           \
+    "1:\n\t"                                                                   \
+    "lsrs  r0, r3, #30\n\t"                                                    \
+    "bne   1f\n\t"                                                             \
+    "lsls  r3, r3, #1\n\t"                                                     \
+    "adds  r4, #1\n"                                                           \
+    "1:\n\t"                                                                   \
+    "lsrs  r0, r3, #22\n\t"                                                    \
+    "lsls  r0, r0, #1\n\t"                                                     \
+    "ldr   r1, =mr_rcp_tab - 512\n\t"                                          \
+    "ldrh  r5, [r1, r0]\n\t"                                                   \
+    "lsrs  r0, r3, #15\n\t"                                                    \
+    "adds  r0, #1\n\t"                                                         \
+    "muls  r0, r5\n\t"                                                         \
+    "movs  r1, #128\n\t"                                                       \
+    "lsls  r1, r1, #24\n\t"                                                    \
+    "subs  r1, r1, r0\n\t"                                                     \
+    "lsrs  r1, r1, #8\n\t"                                                     \
+    "muls  r1, r5\n\t"                                                         \
+    "lsrs  r1, r1, #23\n\t"                                                    \
+    "adds  r5, r5, r1\n\t"                                                     \
+    "lsls  r6, r6, #4\n\t"                                                     \
+    "str   r6, [sp, #8]\n\t"                                                   \
+    "cmp   r6, r2\n\t"                                                         \
+    "bge   1f\n\t"                                                             \
+    "adds  r0, r6, r2\n\t"                                                     \
+    "bmi   1f\n\t"                                                             \
+    "movs  r1, #0\n\t"                                                         \
+    "cmp   r6, #0\n\t"                                                         \
+    "bge   5f\n\t"                                                             \
+    "subs  r1, #1\n\t"                                                         \
+    "movs  r6, r0\n\t"                                                         \
+    "b     5f\n"                                                               \
+    "1:\n\t"                                                                   \
+    "asrs  r0, r6, #31\n\t"                                                    \
+    "eors  r6, r0\n\t"                                                         \
+    "subs  r6, r6, r0\n\t" MR_ED_T1_DIV(name "s") MR_ED_T1_FLOOR("8")          \
+    "ldr   r0, [sp, #0]\n\t"                                                   \
+    "str   r1, [r0, #8]\n\t"                                                   \
+    "str   r6, [r0, #12]\n\t"                                                  \
+    "str   r2, [r0, #16]\n\t"                                                  \
+    "ldr   r6, [sp, #4]\n\t"                                                   \
+    "asrs  r0, r6, #31\n\t"                                                    \
+    "eors  r6, r0\n\t"                                                         \
+    "subs  r6, r6, r0\n\t"                                                     \
+    "lsrs  r0, r6, #20\n\t"                                                    \
+    "cmp   r0, r2\n\t"                                                         \
+    "bhs   9f\n\t" MR_ED_T1_DIV(name "x") MR_ED_T1_FLOOR("4") QNEG             \
+    "ldr   r0, [sp, #0]\n\t"                                                   \
+    "str   r1, [r0, #0]\n\t"                                                   \
+    "str   r6, [r0, #4]\n\t"                                                   \
+    "movs  r0, #1\n\t"                                                         \
+    "add   sp, #12\n\t"                                                        \
+    "pop   {r4, r5, r6, r7, pc}\n"                                             \
+    "9:\n\t"                                                                   \
+    "movs  r0, #0\n\t"                                                         \
+    "add   sp, #12\n\t"                                                        \
+    "pop   {r4, r5, r6, r7, pc}\n\t"                                           \
+    MR_ED_T1_D1(name "s") MR_ED_T1_D1(name "x")                                \
+    ".ltorg\n\t"                                                               \
+    ".size " name ", . - " name "\n\t"                                         \
+    ".popsection\n\t"
+__asm__(".syntax unified\n\t"
+        ".thumb\n\t"
+        MR_ED_T1_FN("mr_edda_lo_t1", "subs  r6, r4, r6\n\tsubs  r7, r5, r7\n\t",
+                    "negs  r3, r3\n\t", "negs  r1, r1\n\t")
+        MR_ED_T1_FN("mr_edda_hi_t1", "subs  r6, r6, r4\n\tsubs  r7, r7, r5\n\t",
+                    "subs  r3, #1\n\t", "")
+        ".syntax divided\n\t");
+
+/* the C edge when the assembly's 32-bit path does not apply */
+static __attribute__((noinline)) void edda_init_ol(edda *e, const mr_bvert *p, const mr_bvert *q,
+                                                   int y, int lower)
+{
+    edda_init_c(e, p, q, y, lower);
+}
+
+static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert *q, int y,
+                                      const int lower)
+{
+    if (!(lower ? mr_edda_lo_t1(e, p, q, y) : mr_edda_hi_t1(e, p, q, y)))
+        edda_init_ol(e, p, q, y, lower);
+}
+#else
+static MR_SETUP_INLINE void edda_init(edda *e, const mr_bvert *p, const mr_bvert *q, int y,
+                                      const int lower)
+{
+    edda_init_c(e, p, q, y, lower);
+}
+#endif
+
 /* A plane: value at pixel centre P (Q4) = base + (gx (Px - ax) + gy (Py - ay)) >> 4
  * (gradients per pixel, fixed point). With Px = 16 x + 8, Py = 16 y + 8 the
  * value at (x + i, y + j) is exactly that at (x, y) + gx i + gy j (the
@@ -1015,37 +1265,355 @@ static inline uint64_t mul64_lo(uint64_t a, uint64_t b)
 }
 
 #if MR_MUL32_ONLY && MR_SOFT_DIV
-/* div_pos(n 2^k +- half, area) (+ for n >= 0) for an int32 n, 0 < k < 32:
- * the dividend's magnitude is U = |n| 2^k + half (n < 0: -(n 2^k - half)),
- * and C truncation gives sign(n) floor(U / area); with area prepared
- * (area < 2^31) and U < 2^32 area that floor is mr_udiv64_by's (no 64-bit
- * negations), otherwise mr_sdiv64 of the same dividend */
-static MR_SETUP_INLINE int64_t grad_div32(const pgeo *g, int32_t n, const int k)
+/* The gradients as the two words plane_init's sums take (no 64-bit
+ * values): a gradient gx's low word and ga = bits 4..35 of gx = floor(gx /
+ * 16) mod 2^32. For gx = +-q, q < 2^32 (the prepared division's
+ * quotient): q gives q and q >> 4; -q with q > 0 the low word 0 - q and
+ * floor(-q / 16) = -ceil(q / 16) = -(((q - 1) >> 4) + 1) = ~((q - 1) >>
+ * 4); -0 = 0 gives 0 and 0. */
+static MR_SETUP_INLINE uint32_t grad_q_words(int neg, uint32_t q, uint32_t *ga)
 {
-    uint32_t u = n < 0 ? 0u - (uint32_t)n : (uint32_t)n;
-    uint64_t U = ((uint64_t)u << k) + (uint64_t)g->half;
-    if ((uint32_t)(U >> 32) < g->alim) {
-        uint32_t q = mr_udiv64_q_by(&g->av, U);
-        return n < 0 ? -(int64_t)q : (int64_t)q;
+    if (neg && q != 0) {
+        *ga = ~((q - 1u) >> 4);
+        return 0u - q;
     }
-    int64_t nk = (int64_t)n * ((int64_t)1 << k), rr;
-    return mr_sdiv64(nk >= 0 ? nk + g->half : nk - g->half, g->area, &rr);
+    *ga = q >> 4;
+    return q;
 }
 
-/* mr_sdiv64_by(&g->av, n +- half, area) (+ for n >= 0) for |n| < 2^62: the
- * dividend's magnitude is |n| + half and its sign n's, so the same test
- * and quotient (mr_udiv64_q_by: without the remainder), else the C
- * quotient (mr_sdiv64) of the same dividend */
-static MR_SETUP_INLINE int64_t grad_div64(const pgeo *g, int64_t n)
+/* div_pos(n 2^k +- half, area) (+ for n >= 0) for an int32 n, 0 < k < 32,
+ * as grad_q_words' two words: the dividend's magnitude is U = |n| 2^k +
+ * half (n < 0: -(n 2^k - half)), and C truncation gives sign(n)
+ * floor(U / area); with area prepared (area < 2^31, so half < 2^30: its
+ * low word) and U < 2^32 area that floor is mr_udiv64_by's (no 64-bit
+ * negations), otherwise mr_sdiv64 of the same dividend (alim = 0 when
+ * area >= 2^31: the test fails whatever the low word gives) */
+static MR_SETUP_INLINE uint32_t grad_div32(const pgeo *g, int32_t n, const int k, uint32_t *ga)
 {
-    uint64_t U = (n < 0 ? 0u - (uint64_t)n : (uint64_t)n) + (uint64_t)g->half;
-    if ((U >> 32) < g->alim) {
-        uint32_t q = mr_udiv64_q_by(&g->av, U);
-        return n < 0 ? -(int64_t)q : (int64_t)q;
-    }
-    int64_t rr;
-    return mr_sdiv64(n >= 0 ? n + g->half : n - g->half, g->area, &rr);
+    uint32_t u = n < 0 ? 0u - (uint32_t)n : (uint32_t)n;
+    uint64_t U = ((uint64_t)u << k) + (uint32_t)g->half;
+    if ((uint32_t)(U >> 32) < g->alim)
+        return grad_q_words(n < 0, mr_udiv64_q_by(&g->av, U), ga);
+    int64_t nk = (int64_t)n * ((int64_t)1 << k), rr;
+    int64_t gx = mr_sdiv64(nk >= 0 ? nk + g->half : nk - g->half, g->area, &rr);
+    *ga = (uint32_t)((uint64_t)gx >> 4);
+    return (uint32_t)gx;
 }
+
+/* mr_sdiv64_by(&g->av, n +- half, area) (+ for n >= 0) for |n| < 2^62, as
+ * grad_q_words' two words: the dividend's magnitude is |n| + half and its
+ * sign n's, so the same test and quotient (mr_udiv64_q_by: without the
+ * remainder), else the C quotient (mr_sdiv64) of the same dividend */
+static MR_SETUP_INLINE uint32_t grad_div64(const pgeo *g, int64_t n, uint32_t *ga)
+{
+    uint64_t U = (n < 0 ? 0u - (uint64_t)n : (uint64_t)n) + (uint32_t)g->half;
+    if ((U >> 32) < g->alim)
+        return grad_q_words(n < 0, mr_udiv64_q_by(&g->av, U), ga);
+    int64_t rr;
+    int64_t gx = mr_sdiv64(n >= 0 ? n + g->half : n - g->half, g->area, &rr);
+    *ga = (uint32_t)((uint64_t)gx >> 4);
+    return (uint32_t)gx;
+}
+#endif
+
+#if MR_ASM_T1 && MR_SOFT_DIV && MR_MUL32_ONLY
+/* Armv6-M: plane_init's 32-bit path (32-bit numerators) in Thumb-1
+ * assembly, for k = F + 4 = 18 (depth, q: mr_plane18_t1) and 20 (affine
+ * colours: mr_plane20_t1), with plane_init's integers: v points at the
+ * plane's value (zl, cl[k] or ql of tri_st; its step 20 bytes on, its x
+ * gradient 40: mr_plane_t1_layout) holding (fa << F) + bias; db, dc the
+ * value differences with the edge components below the 32-bit path's
+ * bound (plane_init's test), so
+ *   ax = db acy - dc aby, ay = dc abx - db acx
+ * exactly in 32 bits; each gradient is grad_div32's: U = |n| 2^k + half
+ * (half < 2^30: its low word) below alim 2^32 (else 0 is returned, the
+ * C code then does the plane), q = floor(U / area) by mr_udiv64_by's
+ * digits (N = U 2^s, partial remainder h, the digits 12, 12, 8 with the
+ * same zero-digit skips; the low bits consumed from the top of l shifted
+ * by 12 per digit), the words of +-q by grad_q_words; then v += t4, st =
+ * gy + gx sq, gx stored, 1 returned. AAPCS: r0 = v, r1 = g (pgeo, kept in
+ * r1; offsets mr_pgeo_t1_layout), r2 = db, r3 = dc; r4-r7 pushed; a
+ * 24-byte frame: v, ay, the sign of n, gx ox's part, its low bits'
+ * product, gx. */
+int mr_plane18_t1(uint32_t *v, const pgeo *g, int32_t db, int32_t dc);
+int mr_plane20_t1(uint32_t *v, const pgeo *g, int32_t db, int32_t dc);
+/* the same for k = 10 (the perspective colours c q, F = 6, differences
+ * below 2^24) with the numerators from plane_init's 12-bit parts of db,
+ * dc, when they are int32 (else 0 returned) */
+int mr_plane10_t1(uint32_t *v, const pgeo *g, int32_t db, int32_t dc);
+typedef char mr_pgeo_t1_layout[(offsetof(pgeo, abx) == 0 && offsetof(pgeo, aby) == 4 &&
+                                offsetof(pgeo, acx) == 8 && offsetof(pgeo, acy) == 12 &&
+                                offsetof(pgeo, half) == 24 && offsetof(pgeo, sq) == 32 &&
+                                offsetof(pgeo, av) == 36 && offsetof(mr_divisor, dn) == 0 &&
+                                offsetof(mr_divisor, R) == 4 && offsetof(mr_divisor, s) == 8 &&
+                                offsetof(pgeo, ou) == 52 && offsetof(pgeo, ov) == 56 &&
+                                offsetof(pgeo, ow) == 60 && offsetof(pgeo, owy) == 64 &&
+                                offsetof(pgeo, alim) == 68)
+                                   ? 1
+                                   : -1];
+/* one 12-bit digit of mr_div_digit (r6 = h, r4 = l's next bits at its
+ * top, r2 = dn, r5 = R) into r3, h the remainder, l shifted on; skipped
+ * (h < dn >> 12: the digit 0, h shifted in) to 2f with r3 = 0 */
+#define MR_PL_T1_DIGIT12                                                       \
+    "lsrs  r0, r2, #12\n\t"                                                    \
+    "movs  r3, #0\n\t"                                                         \
+    "cmp   r6, r0\n\t"                                                         \
+    "bhs   1f\n\t"                                                             \
+    "lsls  r6, r6, #12\n\t"                                                    \
+    "lsrs  r0, r4, #20\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "lsls  r4, r4, #12\n\t"                                                    \
+    "b     2f\n"                                                               \
+    "1:\n\t"                                                                   \
+    "lsrs  r3, r6, #15\n\t"                                                    \
+    "muls  r3, r5\n\t"                                                         \
+    "lsrs  r3, r3, #19\n\t"                                                    \
+    "lsls  r6, r6, #12\n\t"                                                    \
+    "lsrs  r0, r4, #20\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "lsls  r4, r4, #12\n\t"                                                    \
+    "movs  r0, r3\n\t"                                                         \
+    "muls  r0, r2\n\t"                                                         \
+    "subs  r6, r6, r0\n\t"                                                     \
+    "cmp   r6, r2\n\t"                                                         \
+    "blo   3f\n\t"                                                             \
+    "subs  r6, r6, r2\n\t"                                                     \
+    "adds  r3, #1\n"                                                           \
+    "3:\n\t"
+/* a gradient of n = r4 (r1 = g): its sign at [sp, #8], q in r7, then the
+ * words: r7 = gx's low word, r3 = bits 4..35; U >= alim 2^32 to 9f. The
+ * first digit, mostly 0 (skipped), computed out of line when not
+ * (MR_PL_T1_D1, after the function's returns; ID names the instance) */
+#define MR_PL_T1_GRAD(K, K32, ID)                                              \
+    "asrs  r2, r4, #31\n\t"                                                    \
+    "str   r2, [sp, #8]\n\t"                                                   \
+    "eors  r4, r2\n\t"                                                         \
+    "subs  r4, r4, r2\n\t"                                                     \
+    "lsrs  r6, r4, #" K32 "\n\t"                                               \
+    "lsls  r4, r4, #" K "\n\t"                                                 \
+    "ldr   r3, [r1, #24]\n\t"                                                  \
+    "movs  r0, #0\n\t"                                                         \
+    "adds  r4, r4, r3\n\t"                                                     \
+    "adcs  r6, r0\n\t"                                                         \
+    "ldr   r3, [r1, #68]\n\t"                                                  \
+    "cmp   r6, r3\n\t"                                                         \
+    "blo   8f\n\t"                                                             \
+    "b     9f\n"                                                               \
+    "8:\n\t"                                                                   \
+    "ldr   r3, [r1, #44]\n\t"                                                  \
+    "movs  r0, r4\n\t"                                                         \
+    "lsls  r4, r3\n\t"                                                         \
+    "lsls  r6, r3\n\t"                                                         \
+    "movs  r5, #32\n\t"                                                        \
+    "subs  r5, r5, r3\n\t"                                                     \
+    "lsrs  r0, r5\n\t"                                                         \
+    "orrs  r6, r0\n\t"                                                         \
+    "ldr   r2, [r1, #36]\n\t"                                                  \
+    "ldr   r5, [r1, #40]\n\t"                                                  \
+    "lsrs  r0, r2, #12\n\t"                                                    \
+    "cmp   r6, r0\n\t"                                                         \
+    "blo   7f\n\t"                                                             \
+    "b     .Lpl1_" ID "\n"                                                     \
+    "7:\n\t"                                                                   \
+    "lsls  r6, r6, #12\n\t"                                                    \
+    "lsrs  r0, r4, #20\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "lsls  r4, r4, #12\n\t"                                                    \
+    "movs  r7, #0\n"                                                           \
+    ".Lpl1r_" ID ":\n\t"                                                       \
+    MR_PL_T1_DIGIT12                                                           \
+    "2:\n\t"                                                                   \
+    "lsls  r3, r3, #8\n\t"                                                     \
+    "orrs  r7, r3\n\t"                                                         \
+    "lsrs  r3, r6, #15\n\t"                                                    \
+    "muls  r3, r5\n\t"                                                         \
+    "lsrs  r3, r3, #23\n\t"                                                    \
+    "lsls  r6, r6, #8\n\t"                                                     \
+    "lsrs  r0, r4, #24\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "movs  r0, r3\n\t"                                                         \
+    "muls  r0, r2\n\t"                                                         \
+    "subs  r6, r6, r0\n\t"                                                     \
+    "cmp   r6, r2\n\t"                                                         \
+    "blo   3f\n\t"                                                             \
+    "adds  r3, #1\n"                                                           \
+    "3:\n\t"                                                                   \
+    "orrs  r7, r3\n\t"                                                         \
+    "ldr   r0, [sp, #8]\n\t"                                                   \
+    "lsrs  r3, r7, #4\n\t"                                                     \
+    "cmp   r0, #0\n\t"                                                         \
+    "beq   4f\n\t"                                                             \
+    "negs  r7, r7\n\t"                                                         \
+    "bmi   7f\n\t"                                                             \
+    "b     .Lplw_" ID "\n"                                                     \
+    "7:\n\t"                                                                   \
+    "asrs  r3, r7, #4\n"                                                       \
+    "4:\n\t"                                                                   \
+    ".Lplwr_" ID ":\n\t"                                                       \
+/* ax, ay (r4, [sp, #4]) from db, dc (r2, r3) */
+#define MR_PL_T1_AXY                                                           \
+    "ldr   r4, [r1, #12]\n\t"                                                  \
+    "muls  r4, r2\n\t"                                                         \
+    "ldr   r5, [r1, #4]\n\t"                                                   \
+    "muls  r5, r3\n\t"                                                         \
+    "subs  r4, r4, r5\n\t"                                                     \
+    "ldr   r5, [r1, #0]\n\t"                                                   \
+    "muls  r5, r3\n\t"                                                         \
+    "ldr   r6, [r1, #8]\n\t"                                                   \
+    "muls  r6, r2\n\t"                                                         \
+    "subs  r5, r5, r6\n\t"                                                     \
+    "str   r5, [sp, #4]\n\t"
+/* ax, ay as the 12-bit parts' products of db, dc (r2, r3, |.| < 2^24):
+ * xh 2^12 + xl, yh 2^12 + yl (plane_init's parts, each below 2^29 in
+ * magnitude), for xh and yh in [-2^18, 2^18) int32 (below 2^30 + 2^29 in
+ * magnitude), else to 9f */
+#define MR_PL_T1_AXY12                                                         \
+    "asrs  r4, r2, #12\n\t"                                                    \
+    "lsls  r2, r2, #20\n\t"                                                    \
+    "lsrs  r2, r2, #20\n\t"                                                    \
+    "asrs  r5, r3, #12\n\t"                                                    \
+    "lsls  r3, r3, #20\n\t"                                                    \
+    "lsrs  r3, r3, #20\n\t"                                                    \
+    "ldr   r6, [r1, #12]\n\t"                                                  \
+    "ldr   r7, [r1, #4]\n\t"                                                   \
+    "movs  r0, r4\n\t"                                                         \
+    "muls  r0, r6\n\t"                                                         \
+    "muls  r6, r2\n\t"                                                         \
+    "str   r6, [sp, #8]\n\t"                                                   \
+    "movs  r6, r5\n\t"                                                         \
+    "muls  r6, r7\n\t"                                                         \
+    "subs  r0, r0, r6\n\t"                                                     \
+    "muls  r7, r3\n\t"                                                         \
+    "ldr   r6, [sp, #8]\n\t"                                                   \
+    "subs  r6, r6, r7\n\t"                                                     \
+    "movs  r7, #1\n\t"                                                         \
+    "lsls  r7, r7, #18\n\t"                                                    \
+    "adds  r7, r0, r7\n\t"                                                     \
+    "lsrs  r7, r7, #19\n\t"                                                    \
+    "beq   8f\n\t"                                                             \
+    "b     9f\n"                                                               \
+    "8:\n\t"                                                                   \
+    "lsls  r0, r0, #12\n\t"                                                    \
+    "adds  r0, r0, r6\n\t"                                                     \
+    "str   r0, [sp, #8]\n\t"                                                   \
+    "ldr   r6, [r1, #0]\n\t"                                                   \
+    "ldr   r7, [r1, #8]\n\t"                                                   \
+    "muls  r5, r6\n\t"                                                         \
+    "muls  r6, r3\n\t"                                                         \
+    "muls  r4, r7\n\t"                                                         \
+    "muls  r7, r2\n\t"                                                         \
+    "subs  r5, r5, r4\n\t"                                                     \
+    "subs  r6, r6, r7\n\t"                                                     \
+    "movs  r7, #1\n\t"                                                         \
+    "lsls  r7, r7, #18\n\t"                                                    \
+    "adds  r7, r5, r7\n\t"                                                     \
+    "lsrs  r7, r7, #19\n\t"                                                    \
+    "beq   8f\n\t"                                                             \
+    "b     9f\n"                                                               \
+    "8:\n\t"                                                                   \
+    "lsls  r5, r5, #12\n\t"                                                    \
+    "adds  r5, r5, r6\n\t"                                                     \
+    "str   r5, [sp, #4]\n\t"                                                   \
+    "ldr   r4, [sp, #8]\n\t"
+/* out of line: the first digit when h >= dn >> 12 (q's bits 31..20 into
+ * r7), and a negative gradient's words when -q mod 2^32 is not negative
+ * as an int32 (q = 0: 0, 0; q > 2^31: ~((q - 1) >> 4)); for 0 < q <= 2^31
+ * the words are -q and its arithmetic shift by 4 (-q as an int32) */
+#define MR_PL_T1_D1(ID)                                                        \
+    ".Lpl1_" ID ":\n\t"                                                        \
+    "lsrs  r3, r6, #15\n\t"                                                    \
+    "muls  r3, r5\n\t"                                                         \
+    "lsrs  r3, r3, #19\n\t"                                                    \
+    "lsls  r6, r6, #12\n\t"                                                    \
+    "lsrs  r0, r4, #20\n\t"                                                    \
+    "orrs  r6, r0\n\t"                                                         \
+    "lsls  r4, r4, #12\n\t"                                                    \
+    "movs  r0, r3\n\t"                                                         \
+    "muls  r0, r2\n\t"                                                         \
+    "subs  r6, r6, r0\n\t"                                                     \
+    "cmp   r6, r2\n\t"                                                         \
+    "blo   3f\n\t"                                                             \
+    "subs  r6, r6, r2\n\t"                                                     \
+    "adds  r3, #1\n"                                                           \
+    "3:\n\t"                                                                   \
+    "lsls  r7, r3, #20\n\t"                                                    \
+    "b     .Lpl1r_" ID "\n"                                                    \
+    ".Lplw_" ID ":\n\t"                                                        \
+    "cmp   r7, #0\n\t"                                                         \
+    "beq   1f\n\t"                                                             \
+    "negs  r3, r7\n\t"                                                         \
+    "subs  r3, #1\n\t"                                                         \
+    "lsrs  r3, r3, #4\n\t"                                                     \
+    "mvns  r3, r3\n"                                                           \
+    "1:\n\t"                                                                   \
+    "b     .Lplwr_" ID "\n\t"
+#define MR_PL_T1_FN(name, K, K32, PRE)                                         \
+    ".pushsection .text." name ",\"ax\",%progbits\n\t"                         \
+    ".balign 2\n\t"                                                            \
+    ".global " name "\n\t"                                                     \
+    ".hidden " name "\n\t"                                                     \
+    ".type " name ", %function\n\t"                                            \
+    ".thumb_func\n" name ":\n\t"                                               \
+    "push  {r4, r5, r6, r7, lr}\n\t"                                           \
+    "sub   sp, #24\n\t"                                                        \
+    "str   r0, [sp, #0]\n\t" PRE                                               \
+    MR_PL_T1_GRAD(K, K32, name "x")                                            \
+    "ldr   r2, [r1, #60]\n\t"                                                  \
+    "muls  r3, r2\n\t"                                                         \
+    "movs  r0, #15\n\t"                                                        \
+    "ands  r0, r7\n\t"                                                         \
+    "muls  r0, r2\n\t"                                                         \
+    "str   r0, [sp, #16]\n\t"                                                  \
+    "ldr   r2, [r1, #52]\n\t"                                                  \
+    "muls  r2, r7\n\t"                                                         \
+    "adds  r3, r3, r2\n\t"                                                     \
+    "str   r3, [sp, #12]\n\t"                                                  \
+    "str   r7, [sp, #20]\n\t"                                                  \
+    "ldr   r4, [sp, #4]\n\t"                                                   \
+    MR_PL_T1_GRAD(K, K32, name "y")                                            \
+    "ldr   r2, [r1, #64]\n\t"                                                  \
+    "muls  r3, r2\n\t"                                                         \
+    "movs  r0, #15\n\t"                                                        \
+    "ands  r0, r7\n\t"                                                         \
+    "muls  r0, r2\n\t"                                                         \
+    "ldr   r2, [sp, #16]\n\t"                                                  \
+    "adds  r0, r0, r2\n\t"                                                     \
+    "lsrs  r0, r0, #4\n\t"                                                     \
+    "ldr   r2, [r1, #56]\n\t"                                                  \
+    "muls  r2, r7\n\t"                                                         \
+    "adds  r3, r3, r2\n\t"                                                     \
+    "adds  r3, r3, r0\n\t"                                                     \
+    "ldr   r2, [sp, #12]\n\t"                                                  \
+    "adds  r3, r3, r2\n\t"                                                     \
+    "ldr   r0, [sp, #0]\n\t"                                                   \
+    "ldr   r2, [r0, #0]\n\t"                                                   \
+    "adds  r2, r2, r3\n\t"                                                     \
+    "str   r2, [r0, #0]\n\t"                                                   \
+    "ldr   r4, [sp, #20]\n\t"                                                  \
+    "str   r4, [r0, #40]\n\t"                                                  \
+    "ldr   r2, [r1, #32]\n\t"                                                  \
+    "muls  r2, r4\n\t"                                                         \
+    "adds  r2, r2, r7\n\t"                                                     \
+    "str   r2, [r0, #20]\n\t"                                                  \
+    "movs  r0, #1\n\t"                                                         \
+    "add   sp, #24\n\t"                                                        \
+    "pop   {r4, r5, r6, r7, pc}\n"                                             \
+    "9:\n\t"                                                                   \
+    "movs  r0, #0\n\t"                                                         \
+    "add   sp, #24\n\t"                                                        \
+    "pop   {r4, r5, r6, r7, pc}\n\t"                                           \
+    MR_PL_T1_D1(name "x") MR_PL_T1_D1(name "y")                                \
+    ".size " name ", . - " name "\n\t"                                         \
+    ".popsection\n\t"
+__asm__(".syntax unified\n\t"
+        ".thumb\n\t"
+        MR_PL_T1_FN("mr_plane18_t1", "18", "14", MR_PL_T1_AXY)
+        MR_PL_T1_FN("mr_plane20_t1", "20", "12", MR_PL_T1_AXY)
+        MR_PL_T1_FN("mr_plane10_t1", "10", "22", MR_PL_T1_AXY12)
+        ".syntax divided\n\t");
+#define MR_PLANE_T1 1
+#else
+#define MR_PLANE_T1 0
 #endif
 
 /* A plane's x gradient, its value at (xl, y0) (the first row's lower
@@ -1069,7 +1637,26 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
     /* |db|, |dc| < 2^24 (values below 255 2^16), edge vectors < 2^16:
      * int32 factors */
     int32_t db32 = (int32_t)db, dc32 = (int32_t)dc;
-    int64_t nx, ny, gx, gy;
+#if MR_PLANE_T1
+    /* the 32-bit path below (F 14 and 16) and the 12-bit parts' one (F 6)
+     * in Thumb-1; the C code when they return 0 (it stores every output,
+     * *vo too) */
+    if ((F == 14 || F == 16) && vbits <= 20 && (vbits <= 14 || g->emax < (1u << (30 - vbits)))) {
+        *vo = (uint32_t)((fa << F) + bias);
+        if (F == 14 ? mr_plane18_t1(vo, g, db32, dc32) : mr_plane20_t1(vo, g, db32, dc32))
+            return;
+    } else if (F == 6 && vbits == 24) {
+        *vo = (uint32_t)((fa << F) + bias);
+        if (mr_plane10_t1(vo, g, db32, dc32))
+            return;
+    }
+#endif
+    int64_t nx, ny;
+#if MR_MUL32_ONLY && MR_SOFT_DIV
+    uint32_t gxl, gyl, ga, gc; /* grad_div32's words of gx and gy */
+#else
+    int64_t gx, gy;
+#endif
     /* round to nearest: gradients in 2^F units per pixel */
     int64_t half = g->half, area = g->area;
 #if MR_MUL32_ONLY
@@ -1083,8 +1670,8 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
         int32_t ay32 = (int32_t)((uint32_t)dc32 * (uint32_t)g->abx -
                                  (uint32_t)db32 * (uint32_t)g->acx);
 #if MR_SOFT_DIV
-        gx = grad_div32(g, ax32, F + 4);
-        gy = grad_div32(g, ay32, F + 4);
+        gxl = grad_div32(g, ax32, F + 4, &ga);
+        gyl = grad_div32(g, ay32, F + 4, &gc);
         goto grads;
 #else
         nx = (int64_t)ax32 * ((int64_t)1 << (F + 4));
@@ -1122,8 +1709,8 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
 #if MR_MUL32_ONLY && MR_SOFT_DIV
     (void)half;
     (void)area;
-    gx = grad_div64(g, nx);
-    gy = grad_div64(g, ny);
+    gxl = grad_div64(g, nx, &ga);
+    gyl = grad_div64(g, ny, &gc);
 #else
     int64_t r;
     gx = mr_sdiv64_by(&g->av, nx >= 0 ? nx + half : nx - half, area, &r);
@@ -1137,7 +1724,11 @@ static MR_SETUP_INLINE void plane_init(uint32_t *gxo, uint32_t *vo, uint32_t *st
     gy = div_pos(ny + (ny >= 0 ? half : nhalf), area);
 #endif
 #if MR_MUL32_ONLY && MR_SOFT_DIV
-grads:
+grads:;
+#elif MR_MUL32_ONLY
+    uint32_t gxl = (uint32_t)gx, gyl = (uint32_t)gy;
+    uint32_t ga = (gxl >> 4) | ((uint32_t)((uint64_t)gx >> 32) << 28);
+    uint32_t gc = (gyl >> 4) | ((uint32_t)((uint64_t)gy >> 32) << 28);
 #endif
 #if MR_MUL32_ONLY
     /* floor((gx ox + gy oy) / 16) mod 2^32 with 32-bit products: with
@@ -1147,9 +1738,6 @@ grads:
      * 0 <= b w + d w' <= 450, so the floor is gx u + a w + gy v + c w' +
      * ((b w + d w') >> 4), and mod 2^32 each product needs only its
      * factors' low words (a's: bits 4..35 of gx) */
-    uint32_t gxl = (uint32_t)gx, gyl = (uint32_t)gy;
-    uint32_t ga = (gxl >> 4) | ((uint32_t)((uint64_t)gx >> 32) << 28);
-    uint32_t gc = (gyl >> 4) | ((uint32_t)((uint64_t)gy >> 32) << 28);
     uint32_t t4 = gxl * g->ou + ga * g->ow + gyl * g->ov + gc * g->owy +
                   (((gxl & 15u) * g->ow + (gyl & 15u) * g->owy) >> 4);
 #else
@@ -1158,9 +1746,15 @@ grads:
      * only bits 4..35 of the wrapped sum matter, the logical shift's */
     uint32_t t4 = (uint32_t)(t >> 4);
 #endif
+#if MR_MUL32_ONLY
+    *gxo = gxl;
+    *vo = (uint32_t)((fa << F) + bias) + t4;
+    *sto = gyl + gxl * g->sq;
+#else
     *gxo = (uint32_t)gx;
     *vo = (uint32_t)((fa << F) + bias) + t4;
     *sto = (uint32_t)gy + (uint32_t)gx * g->sq;
+#endif
 }
 
 static inline int32_t clamp_colour16(int64_t v)
@@ -1366,6 +1960,18 @@ typedef struct tri_st {
     uint32_t zdy[2], zdx[2];
 #endif
 } tri_st;
+#if MR_PLANE_T1
+/* mr_plane18_t1 / mr_plane20_t1: a plane's step and x gradient 20 and 40
+ * bytes after its value */
+typedef char mr_plane_t1_layout[(offsetof(tri_st, stz) == offsetof(tri_st, zl) + 20 &&
+                                 offsetof(tri_st, gxz) == offsetof(tri_st, zl) + 40 &&
+                                 offsetof(tri_st, stc) == offsetof(tri_st, cl) + 20 &&
+                                 offsetof(tri_st, gxc) == offsetof(tri_st, cl) + 40 &&
+                                 offsetof(tri_st, stq) == offsetof(tri_st, ql) + 20 &&
+                                 offsetof(tri_st, gxq) == offsetof(tri_st, ql) + 40)
+                                    ? 1
+                                    : -1];
+#endif
 
 /* MR_FLAT_SSE2: persp_flat_enough_t's colour spread by SSE2 byte min / max
  * (64-bit x86 hosts; SSE2 is part of x86-64) */
@@ -1430,10 +2036,115 @@ static MR_SETUP_INLINE int persp_flat_enough_t(const mr_bvert *a, const mr_bvert
     return dc * (qmax - qmin) < 2u * MR_PERSP_FLAT_HALF_LSB * qmin;
 }
 
-/* tri_setup_visit's (inlined there, its one caller, as before) */
+#if MR_PLANE_T1 && (MR_PERSP_FLAT_HALF_LSB == 1 || MR_PERSP_FLAT_HALF_LSB == 2)
+/* Armv6-M: persp_flat_enough_t in Thumb-1 assembly, the same test: dc
+ * (the largest channel spread, by unsigned min / max of the bytes), the
+ * exponent steps (0 if any is above 1: their OR), the shifted mantissas'
+ * min and max, then dc (qmax - qmin) < 2 MR_PERSP_FLAT_HALF_LSB qmin
+ * (qmin shifted by 1 or 2). AAPCS: r0 = a, r1 = b, r2 = c (mr_bvert:
+ * invw_m at 6, r, g, b at 8..10, invw_e at 11), r4-r7 pushed. */
+int mr_pflat_t1(const mr_bvert *a, const mr_bvert *b, const mr_bvert *c);
+typedef char mr_pflat_t1_layout[(offsetof(mr_bvert, invw_m) == 6 && offsetof(mr_bvert, r) == 8 &&
+                                 offsetof(mr_bvert, g) == 9 && offsetof(mr_bvert, b) == 10 &&
+                                 offsetof(mr_bvert, invw_e) == 11)
+                                    ? 1
+                                    : -1];
+#if MR_PERSP_FLAT_HALF_LSB == 1
+#define MR_PF_T1_SH "1"
+#else
+#define MR_PF_T1_SH "2"
+#endif
+/* r3 = min(r3, r5), r4 = max(r4, r5) */
+#define MR_PF_T1_MM(lo, hi, v)                                                 \
+    "cmp   " v ", " lo "\n\t"                                                  \
+    "bhs   1f\n\t"                                                             \
+    "movs  " lo ", " v "\n"                                                    \
+    "1:\n\t"                                                                   \
+    "cmp   " v ", " hi "\n\t"                                                  \
+    "bls   1f\n\t"                                                             \
+    "movs  " hi ", " v "\n"                                                    \
+    "1:\n\t"
+/* one channel's spread into dc (r6) */
+#define MR_PF_T1_CH(off)                                                       \
+    "ldrb  r3, [r0, #" off "]\n\t"                                             \
+    "movs  r4, r3\n\t"                                                         \
+    "ldrb  r5, [r1, #" off "]\n\t" MR_PF_T1_MM("r3", "r4", "r5")               \
+    "ldrb  r5, [r2, #" off "]\n\t" MR_PF_T1_MM("r3", "r4", "r5")               \
+    "subs  r4, r4, r3\n\t"                                                     \
+    "cmp   r4, r6\n\t"                                                         \
+    "bls   1f\n\t"                                                             \
+    "movs  r6, r4\n"                                                           \
+    "1:\n\t"
+__asm__(".pushsection .text.mr_pflat_t1,\"ax\",%progbits\n\t"
+        ".syntax unified\n\t"
+        ".thumb\n\t"
+        ".balign 2\n\t"
+        ".global mr_pflat_t1\n\t"
+        ".hidden mr_pflat_t1\n\t"
+        ".type mr_pflat_t1, %function\n\t"
+        ".thumb_func\n"
+        "mr_pflat_t1:\n\t"
+        "push  {r4, r5, r6, r7, lr}\n\t"
+        "movs  r6, #0\n\t"
+        MR_PF_T1_CH("8") MR_PF_T1_CH("9") MR_PF_T1_CH("10")
+        "ldrb  r3, [r0, #11]\n\t"
+        "ldrb  r4, [r1, #11]\n\t"
+        "ldrb  r5, [r2, #11]\n\t"
+        "ldrh  r0, [r0, #6]\n\t"
+        "ldrh  r1, [r1, #6]\n\t"
+        "ldrh  r2, [r2, #6]\n\t"
+        "movs  r7, r3\n\t"
+        "cmp   r4, r7\n\t"
+        "bls   1f\n\t"
+        "movs  r7, r4\n"
+        "1:\n\t"
+        "cmp   r5, r7\n\t"
+        "bls   1f\n\t"
+        "movs  r7, r5\n"
+        "1:\n\t"
+        "subs  r3, r7, r3\n\t"
+        "subs  r4, r7, r4\n\t"
+        "subs  r5, r7, r5\n\t"
+        "movs  r7, r3\n\t"
+        "orrs  r7, r4\n\t"
+        "orrs  r7, r5\n\t"
+        "cmp   r7, #1\n\t"
+        "bhi   9f\n\t"
+        "lsrs  r0, r3\n\t"
+        "lsrs  r1, r4\n\t"
+        "lsrs  r2, r5\n\t"
+        "movs  r3, r0\n\t"
+        "movs  r4, r0\n\t"
+        MR_PF_T1_MM("r3", "r4", "r1") MR_PF_T1_MM("r3", "r4", "r2")
+        "subs  r4, r4, r3\n\t"
+        "muls  r4, r6\n\t"
+        "lsls  r3, r3, #" MR_PF_T1_SH "\n\t"
+        "movs  r0, #0\n\t"
+        "cmp   r4, r3\n\t"
+        "bhs   2f\n\t"
+        "movs  r0, #1\n"
+        "2:\n\t"
+        "pop   {r4, r5, r6, r7, pc}\n"
+        "9:\n\t"
+        "movs  r0, #0\n\t"
+        "pop   {r4, r5, r6, r7, pc}\n\t"
+        ".size mr_pflat_t1, . - mr_pflat_t1\n\t"
+        ".popsection\n\t"
+        ".syntax divided\n\t");
+#define MR_PFLAT_T1 1
+#else
+#define MR_PFLAT_T1 0
+#endif
+
+/* tri_setup_visit's (inlined there, its one caller, as before; on the
+ * Cortex-M0 mr_pflat_t1) */
 static int persp_flat_enough(const mr_bvert *a, const mr_bvert *b, const mr_bvert *c)
 {
+#if MR_PFLAT_T1
+    return mr_pflat_t1(a, b, c);
+#else
     return persp_flat_enough_t(a, b, c);
+#endif
 }
 
 #if MR_LANES64
@@ -1478,6 +2189,41 @@ static MR_SETUP_INLINE int16_t side_init(edda *e, const mr_bvert *tp, const mr_b
     }
     edda_init(&e[0], tp, tq, row0, lower);
     return sw;
+}
+
+/* A perspective triangle's q and c q planes (tri_setup_t). Out of line
+ * on the Cortex-M0 (MR_PLANE_T1: its planes mostly in assembly; inline,
+ * their C values raised the register pressure of the whole setup),
+ * inline elsewhere. */
+#if MR_PLANE_T1
+#define MR_PERSP_PLANES_INLINE __attribute__((noinline))
+#else
+#define MR_PERSP_PLANES_INLINE MR_SETUP_INLINE
+#endif
+static MR_PERSP_PLANES_INLINE void planes_persp(tri_st *t, const pgeo *pg, const mr_bvert *a,
+                                                const mr_bvert *b, const mr_bvert *c)
+{
+    const uint8_t *ca = &a->r, *cb = &b->r, *cc = &c->r;
+    int emax = a->invw_e;
+    if (b->invw_e > emax) emax = b->invw_e;
+    if (c->invw_e > emax) emax = c->invw_e;
+    int sa = emax - a->invw_e, sb = emax - b->invw_e, sc = emax - c->invw_e;
+    int64_t qa = sa > 15 ? 0 : (int64_t)((uint32_t)a->invw_m >> sa);
+    int64_t qb = sb > 15 ? 0 : (int64_t)((uint32_t)b->invw_m >> sb);
+    int64_t qc = sc > 15 ? 0 : (int64_t)((uint32_t)c->invw_m >> sc);
+    plane_init(&t->gxq, &t->ql, &t->stq, qa, qb, qc, 14, pg, 0, 16);
+#if MR_MUL32_ONLY
+    /* c q < 2^8 2^16: a 32-bit product (no 64-bit multiply call) */
+    for (int k = 0; k < 3; k++)
+        plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], (int32_t)(ca[k] * (uint32_t)qa),
+                   (int32_t)(cb[k] * (uint32_t)qb), (int32_t)(cc[k] * (uint32_t)qc), 6, pg,
+                   0, 24);
+#else
+    MR_SETUP_UNROLL
+    for (int k = 0; k < 3; k++)
+        plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k] * qa, cb[k] * qb, cc[k] * qc,
+                   6, pg, 0, 24);
+#endif
 }
 
 /* Sets t up at the first row >= rb->row_lo; 0 when nothing is drawn. */
@@ -1622,26 +2368,7 @@ static MR_SETUP_INLINE int tri_setup_t(tri_st *t, const mr_rband *rb, const mr_b
     plane_init(&t->gxz, &t->zl, &t->stz, a->z16, b->z16, c->z16, 14, &pg, 1 << 13, 16);
     const uint8_t *ca = &a->r, *cb = &b->r, *cc = &c->r;
     if (persp) {
-        int emax = a->invw_e;
-        if (b->invw_e > emax) emax = b->invw_e;
-        if (c->invw_e > emax) emax = c->invw_e;
-        int sa = emax - a->invw_e, sb = emax - b->invw_e, sc = emax - c->invw_e;
-        int64_t qa = sa > 15 ? 0 : (int64_t)((uint32_t)a->invw_m >> sa);
-        int64_t qb = sb > 15 ? 0 : (int64_t)((uint32_t)b->invw_m >> sb);
-        int64_t qc = sc > 15 ? 0 : (int64_t)((uint32_t)c->invw_m >> sc);
-        plane_init(&t->gxq, &t->ql, &t->stq, qa, qb, qc, 14, &pg, 0, 16);
-#if MR_MUL32_ONLY
-        /* c q < 2^8 2^16: a 32-bit product (no 64-bit multiply call) */
-        for (int k = 0; k < 3; k++)
-            plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], (int32_t)(ca[k] * (uint32_t)qa),
-                       (int32_t)(cb[k] * (uint32_t)qb), (int32_t)(cc[k] * (uint32_t)qc), 6, &pg,
-                       0, 24);
-#else
-        MR_SETUP_UNROLL
-        for (int k = 0; k < 3; k++)
-            plane_init(&t->gxc[k], &t->cl[k], &t->stc[k], ca[k] * qa, cb[k] * qb, cc[k] * qc,
-                       6, &pg, 0, 24);
-#endif
+        planes_persp(t, &pg, a, b, c);
     } else if (smooth) {
         t->gxq = t->ql = t->stq = 0;
         MR_SETUP_UNROLL

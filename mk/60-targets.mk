@@ -304,6 +304,16 @@ t1-persp-check: $(call xlib,m0)
 		$(call xlib,m0) $(m0_LIBS) -o $(XLIB_DIR)/m0/persp_t1.elf
 	$(Q)$(m0_RUN) $(XLIB_DIR)/m0/persp_t1.elf
 
+# make t1-setup-check: the Thumb-1 triangle setup helpers (mr_edda_lo_t1,
+# mr_edda_hi_t1, mr_plane18_t1, mr_plane20_t1, mr_plane10_t1, mr_pflat_t1;
+# core/mr_raster.c) against 64-bit C references on the Cortex-M0, 800,000
+# calls (tests/targets/setup_t1.c; a few seconds)
+.PHONY: t1-setup-check
+t1-setup-check: $(call xlib,m0)
+	$(Q)$(m0_XC)gcc $(TT_CFLAGS) $(m0_HARCH) tests/targets/setup_t1.c $(m0_RT) $(m0_LD) \
+		$(call xlib,m0) $(m0_LIBS) -o $(XLIB_DIR)/m0/setup_t1.elf
+	$(Q)$(m0_RUN) $(XLIB_DIR)/m0/setup_t1.elf
+
 # ---------------- size ----------------
 $(XLIB_DIR)/%/sizes.o: tests/targets/tt_sizes.c $(wildcard core/*.h) port/mr_port.h
 	@mkdir -p $(@D)
