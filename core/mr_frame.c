@@ -487,7 +487,64 @@ static void order_groups(mr_ctx *ctx)
     }
     ctx->grp_next = 0;
     ctx->grp_nlive = 0;
-    ctx->grp_row = -32768;
+    ctx->grp_row = ctx->pass_y0; /* no band yet (ensure_pass) */
+}
+
+/* The carry cache's vertex table (carry_of), in the free bytes after the
+ * rows (ctx->tc_mem, there is no setup cache; NULL: no table): byte 0
+ * tsh, byte 1 vsh, then entry e for the row bytes [e 2^tsh, (e + 1)
+ * 2^tsh): every primitive whose last row byte is >= e 2^tsh uses only
+ * vertex slots >= entry e 2^vsh. A band of first row byte blo then reads
+ * no vertex slot below entry (blo >> tsh) 2^vsh (it reads only
+ * primitives whose last row byte is >= blo). Only for passes of
+ * triangles without per-fragment lighting: lines, points and material
+ * blocks keep other data in vertex slots. */
+static __attribute__((noinline)) void carry_verts(mr_ctx *ctx, const uint8_t *rows)
+{
+    uint8_t *t = (uint8_t *)ctx->tc_mem;
+    const uint8_t *hi = (const uint8_t *)ctx->tgt.bin + ctx->bin_bytes -
+                        (uint32_t)ctx->bin_pn * MR_BIN_PRIM_BYTES;
+    ctx->tc_mem = NULL;
+    if (t >= hi || hi - t < 3)
+        return;
+    uint32_t L = (uint32_t)(hi - t) - 2u, tsh = 0, vsh = 0;
+    while ((255u >> tsh) + 1u > L)
+        tsh++;
+    while ((uint32_t)(ctx->bin_vn >> vsh) > 255u)
+        vsh++;
+    uint8_t *T = t + 2;
+    const uint32_t ne = (255u >> tsh) + 1u;
+    for (uint32_t e = 0; e < ne; e++)
+        T[e] = 255;
+    const mr_bprim *p = (const mr_bprim *)(const void *)((const uint8_t *)ctx->tgt.bin +
+                                                         ctx->bin_bytes);
+    const uint8_t *r = rows + 1, *const re = rows + 2u * ctx->bin_pn;
+    for (; r < re; r += 2) {
+        p--; /* record i at the end - (i + 1) records (mr_bin.c) */
+        const uint32_t v0 = p->v[0];
+        if (v0 >> MR_BK_SHIFT) { /* not a triangle */
+            if ((v0 >> MR_BK_SHIFT) != MR_BK_STATE)
+                return;
+#if MR_CFG_PHONG
+            if (p->v[1] & MR_RF_PHONG)
+                return;
+#endif
+            continue;
+        }
+        uint32_t m = v0, m1 = p->v[1], m2 = p->v[2];
+        if (m1 < m) m = m1;
+        if (m2 < m) m = m2;
+        m >>= vsh;
+        uint8_t *q = T + (*r >> tsh);
+        if (m < *q)
+            *q = (uint8_t)m;
+    }
+    for (uint32_t e = ne - 1u; e-- > 0;)
+        if (T[e + 1u] < T[e])
+            T[e] = T[e + 1u];
+    t[0] = (uint8_t)tsh;
+    t[1] = (uint8_t)vsh;
+    ctx->tc_mem = t;
 }
 
 /* Bins the rows [y0, y1) by running the draw callback once. Returns 1 when
@@ -525,6 +582,11 @@ static int run_pass(mr_ctx *ctx, int y0, int y1)
     order_groups(ctx);
     if (ctx->prim_order) /* tcache_of: when they pay (lists_pay) */
         sort_by_rows(ctx, rows);
+    if (rows && tc.n == 0 && !ctx->prim_order) { /* the carry cache (carry_of): empty */
+        ctx->live_n = MR_CARRY_END;
+        ctx->live_v = 0;
+        carry_verts(ctx, rows);
+    }
     uint32_t used = (uint32_t)ctx->bin_vn * MR_BIN_VERT_BYTES +
                     (uint32_t)ctx->bin_pn * MR_BIN_PRIM_BYTES;
     if (used > ctx->stats.bin_high_bytes)
@@ -535,7 +597,11 @@ static int run_pass(mr_ctx *ctx, int y0, int y1)
 /* Makes the current pass cover row y, shrinking the pass until it fits. */
 static void ensure_pass(mr_ctx *ctx, int y)
 {
-    if (y >= ctx->pass_y0 && y < ctx->pass_y1)
+    /* grp_row >= pass_y0 (order_groups, raster_rows): a band above the
+     * last one of the pass (not met: mr_next_band draws them down) bins
+     * the pass again; the carry cache (carry_of) may have overwritten
+     * records and vertices that it needs */
+    if (y >= ctx->grp_row && y < ctx->pass_y1)
         return;
     int span = ctx->tgt.height_px - y;
     for (;;) {
@@ -661,6 +727,205 @@ static __attribute__((noinline)) void walk_band(mr_ctx *ctx, mr_rband *rb, mr_tc
     ctx->live_n = (uint16_t)w.kept;
 }
 
+/* The carry cache: a pass without a setup cache (tcache_of found no room
+ * for an entry) and with the per-primitive rows keeps the triangles that
+ * continue below a band in bin bytes that no band reads any more. With
+ * the rows a band reads primitive i (its record and vertices) only when
+ * its row bytes meet the band, and the bands of a pass go down
+ * (ensure_pass), so a primitive whose last row byte is below the band's
+ * first (blo) is not read again in the pass. Two runs of such bytes:
+ * - records s0 .. k - 1: s0 the pass's leading state records (read by
+ *   every band), k the first record from s0 on whose last row byte is >=
+ *   blo (a state record's is 255: the run stops there); k only grows.
+ *   Entry j < 16 at top - (j + 1) E, top the end of record s0 aligned
+ *   down to 8;
+ * - vertex slots 0 .. m - 1, m from the vertex table (carry_verts): entry
+ *   j >= 16 at bin + (j - 16) E; m only grows.
+ * E is mr_raster_carry_entry_bytes(); an entry stays where it is as its
+ * run grows. The entries kept from the last band form a list in bin
+ * order (the link in each tag, its head in ctx->live_n; k in
+ * ctx->live_v). A kept triangle continues into the next band (its rows
+ * meet it, its group is live), and the band visits triangles in bin
+ * order, so a triangle's entry is the list's next one or none. Only
+ * speed: the pixels are those of a fresh setup (mr_raster_tri_carry). */
+typedef struct carry {
+    uint8_t *top;  /* entry j < 16 at top - (j + 1) E */
+    uint8_t *vb;   /* entry j >= 16 at vb + (j - 16) E */
+    uint32_t E;
+    uint32_t used; /* bit j: entry j in either list */
+    uint32_t all;  /* bit j: entry j in the band's runs */
+    uint32_t cur;  /* the old list's next entry, MR_CARRY_END: none */
+    uint32_t cur_id; /* its triangle, 0xFFFFFFFF: none */
+    uint32_t *cur_p; /* its tag */
+    uint32_t *tail; /* the new list's last entry's tag, or NULL */
+    uint32_t head;
+} carry;
+
+/* entry j; its tag is its first word (mr_raster_tri_carry) */
+static inline void *carry_slot(const carry *c, uint32_t j)
+{
+    return j < 16u ? c->top - (j + 1u) * c->E : c->vb + (j - 16u) * c->E;
+}
+
+/* the old list's next entry j */
+static inline void carry_next(carry *c, uint32_t j)
+{
+    c->cur = j;
+    if (j == MR_CARRY_END) {
+        c->cur_id = 0xFFFFFFFFu;
+        return;
+    }
+    c->cur_p = (uint32_t *)carry_slot(c, j);
+    c->cur_id = *c->cur_p & 0xFFFFu;
+}
+
+/* The band's runs and the last band's list. */
+static void carry_of(mr_ctx *ctx, carry *c, unsigned blo, const uint8_t *bend)
+{
+    const uint8_t *rows = ctx->prim_rows;
+    uint16_t n = ctx->bin_pn;
+    uint32_t s0 = 0;
+    while (s0 < n && (unsigned)(((const mr_bprim *)(const void *)(bend - (s0 + 1u) *
+                                 MR_BIN_PRIM_BYTES))->v[0] >> MR_BK_SHIFT) == MR_BK_STATE)
+        s0++; /* before the run: never overwritten */
+    uint32_t k = ctx->live_v > s0 ? ctx->live_v : s0;
+    while (k < n && rows[2u * k + 1u] < blo)
+        k++;
+    ctx->live_v = (uint16_t)k;
+    c->E = mr_raster_carry_entry_bytes();
+    c->top = (uint8_t *)((uintptr_t)(bend - s0 * MR_BIN_PRIM_BYTES) & ~(uintptr_t)7u);
+    const uint8_t *bot = bend - k * MR_BIN_PRIM_BYTES;
+    uint32_t m = c->top > bot ? (uint32_t)(c->top - bot) / c->E : 0u;
+    c->all = m >= 16u ? 0xFFFFu : (1u << m) - 1u;
+    c->vb = (uint8_t *)ctx->tgt.bin;
+    const uint8_t *vt = (const uint8_t *)ctx->tc_mem; /* carry_verts */
+    if (vt) {
+        m = (uint32_t)vt[2u + (blo >> vt[0])] << vt[1];
+        m = (m < ctx->bin_vn ? m : ctx->bin_vn) * MR_BIN_VERT_BYTES / c->E;
+        c->all |= (m >= 16u ? 0xFFFFu : (1u << m) - 1u) << 16;
+    }
+    c->used = 0;
+    for (uint32_t j = ctx->live_n; j != MR_CARRY_END;
+         j = *(const uint32_t *)carry_slot(c, j) >> 16)
+        c->used |= 1u << j;
+    carry_next(c, ctx->live_n);
+    c->head = MR_CARRY_END;
+    c->tail = NULL;
+}
+
+/* Triangle id (record p) of the band with the carry cache: its entry
+ * continued, else set up in a free entry (kept when it continues), else
+ * drawn without one. */
+static __attribute__((noinline)) void carry_tri(carry *c, const mr_rband *rb, uint32_t id,
+                                                const mr_bvert *bv, const mr_bprim *p)
+{
+    /* old entries of triangles before id were not visited (not met:
+     * each continues into this band): dropped */
+    while (c->cur_id < id) {
+        c->used &= ~(1u << c->cur);
+        carry_next(c, *c->cur_p >> 16);
+    }
+    uint32_t j, *e;
+    if (c->cur_id == id) {
+        j = c->cur;
+        e = c->cur_p;
+        carry_next(c, *e >> 16);
+        if (!mr_raster_tri_carry(rb, e, bv, p)) {
+            c->used &= ~(1u << j);
+            return;
+        }
+    } else {
+        uint32_t f = c->all & ~c->used;
+        if (f == 0) {
+            mr_raster_tri(rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2]);
+            return;
+        }
+        /* the lowest free entry (de Bruijn: no clz on every target) */
+        static const uint8_t db[32] = {0,  1,  28, 2,  29, 14, 24, 3,  30, 22, 20,
+                                       15, 25, 17, 4,  8,  31, 27, 13, 23, 21, 19,
+                                       16, 7,  26, 12, 18, 6,  11, 5,  10, 9};
+        j = db[((f & (0u - f)) * 0x077CB531u) >> 27];
+        e = (uint32_t *)carry_slot(c, j);
+        if (!mr_raster_tri_into(rb, e, id, bv, p))
+            return;
+        c->used |= 1u << j;
+    }
+    /* it continues below the band: last in the new list */
+    *e = id | (MR_CARRY_END << 16);
+    if (c->tail)
+        *c->tail = (*c->tail & 0xFFFFu) | (j << 16);
+    else
+        c->head = j;
+    c->tail = e;
+}
+
+/* raster_rows of a pass with the carry cache: its live groups (as
+ * raster_rows, out of line: the other passes' band loop is as without
+ * the cache, measured). */
+static __attribute__((noinline)) void carry_band(mr_ctx *ctx, const mr_rband *rb0)
+{
+    mr_rband rb = *rb0;
+    uint16_t n = ctx->bin_pn;
+    const uint8_t *const rows = ctx->prim_rows;
+    mr_bvert *const bv = (mr_bvert *)ctx->tgt.bin;
+    const uint8_t *const bend = (const uint8_t *)ctx->tgt.bin + ctx->bin_bytes;
+    const int sh = ctx->rows_sh;
+    unsigned blo = (unsigned)(rb.row_lo - ctx->pass_y0) >> sh;
+    unsigned bhi = (unsigned)(rb.row_hi - 1 - ctx->pass_y0) >> sh;
+    mr_tcache tc; /* none: for draw_prim */
+    tc.mem = NULL;
+    tc.n = 0;
+    tc.stored = 0;
+    carry cc;
+    carry_of(ctx, &cc, blo, bend);
+    /* a triangle continues below the band only if its last row byte is
+     * >= cthr (with shift 0 the bytes are the rows: exactly then) */
+    const unsigned cthr = sh ? bhi : bhi + 1u;
+    const uint16_t g = ctx->grp_size;
+    uint8_t *live = ctx->grp_live;
+    unsigned nlive = ctx->grp_nlive;
+    while (ctx->grp_next < ctx->grp_count &&
+           ctx->grp[ctx->grp_order[ctx->grp_next]].row0 < rb.row_hi) {
+        uint8_t k = ctx->grp_order[ctx->grp_next++];
+        unsigned j = nlive++;
+        for (; j > 0 && live[j - 1u] > k; j--) /* keep bin order */
+            live[j] = live[j - 1u];
+        live[j] = k;
+    }
+    unsigned kept = 0;
+    for (unsigned q = 0; q < nlive; q++) {
+        uint16_t k = live[q];
+        if (ctx->grp[k].row1 < rb.row_lo)
+            continue; /* finished: no later band of the pass touches it */
+        live[kept++] = (uint8_t)k;
+        if (k > 0)
+            rb.flags = ctx->grp[k].flags;
+        uint16_t i1 = (uint16_t)((k + 1u) * g > n ? n : (k + 1u) * g);
+        for (uint16_t i = (uint16_t)(k * g); i < i1; i++) {
+            if (rows[2u * i + 1u] < blo || rows[2u * i] > bhi)
+                continue;
+            const mr_bprim *p =
+                (const mr_bprim *)(const void *)(bend - ((uint32_t)i + 1u) * MR_BIN_PRIM_BYTES);
+            if ((unsigned)(p->v[0] >> MR_BK_SHIFT) != MR_BK_TRI
+#if MR_CFG_PHONG
+                || (rb.flags & MR_RF_PHONG)
+#endif
+            ) {
+                draw_prim(ctx, &rb, &tc, i, bv, bend, 1);
+                continue;
+            }
+            /* no entry, and it ends in the band or none is free: as
+             * without the cache */
+            if (i < cc.cur_id && (rows[2u * i + 1u] < cthr || !(cc.all & ~cc.used)))
+                mr_raster_tri(&rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2]);
+            else
+                carry_tri(&cc, &rb, i, bv, p);
+        }
+    }
+    ctx->grp_nlive = (uint8_t)kept;
+    ctx->live_n = (uint16_t)cc.head;
+}
+
 static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
 {
     mr_rband rb = *rb0;
@@ -676,18 +941,17 @@ static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
     const int sh = ctx->rows_sh;
     unsigned blo = (unsigned)(rb.row_lo - ctx->pass_y0) >> sh;
     unsigned bhi = (unsigned)(rb.row_hi - 1 - ctx->pass_y0) >> sh;
-    /* The bands of a pass go down (row_lo >= the last row_hi), so a group
-     * or a primitive is started once and finished once; otherwise they
-     * are started again. */
-    int restart = rb.row_lo < ctx->grp_row;
+    /* The bands of a pass go down (row_lo >= the last row_hi: a band above
+     * bins the pass again, ensure_pass), so a group or a primitive is
+     * started once and finished once, and a cache entry (the walk's hits,
+     * mr_raster_walk; the carry cache) continues at row_lo. */
+    MR_ASSERT(rb.row_lo >= ctx->grp_row);
     ctx->grp_row = rb.row_hi;
     if (ctx->prim_order) { /* the primitive lists (sort_by_rows) */
-        if (restart && tc.n > 0) /* the walk's hits continue at row_lo (mr_raster_walk) */
-            mr_raster_tcache_reset(&tc);
         uint16_t *L = ctx->prim_live;
         const uint16_t *st = ctx->row_start;
-        unsigned ln = restart ? 0u : ctx->live_n;
-        unsigned v = restart ? 0u : ctx->live_v;
+        unsigned ln = ctx->live_n;
+        unsigned v = ctx->live_v;
         if (v == bhi) { /* one row byte starts: merge its primitives */
             unsigned bn = (unsigned)st[v + 1u] - st[v];
             if (bn > 0) {
@@ -720,12 +984,12 @@ static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
         ctx->live_n = (uint16_t)kept;
         return;
     }
+    if (tc.n == 0 && rows) {
+        carry_band(ctx, rb0); /* the carry cache (carry_of) */
+        return;
+    }
     /* Live groups: those with row0 < row_hi of some band so far and
      * row1 >= this band's row_lo, in bin order. */
-    if (restart) {
-        ctx->grp_next = 0;
-        ctx->grp_nlive = 0;
-    }
     const uint16_t g = ctx->grp_size;
     uint8_t *live = ctx->grp_live;
     unsigned nlive = ctx->grp_nlive;

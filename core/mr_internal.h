@@ -1092,6 +1092,16 @@ void mr_raster_tcache_reset(mr_tcache *tc);
 /* Triangle record p (MR_BK_TRI) of vertex slots bv, primitive id. */
 void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
                           const mr_bvert *bv, const mr_bprim *p);
+/* The carry cache of a pass without a setup cache (mr_frame.c): entries
+ * of mr_raster_carry_entry_bytes() in bin bytes no later band reads,
+ * linked in bin order by their tags (the entry's first uint32_t: id +
+ * (next entry << 16), MR_CARRY_END: none; MR_TAG_NONE: free). */
+#define MR_CARRY_END 0xFFFFu
+uint32_t mr_raster_tri_carry(const mr_rband *rb, void *slot, const mr_bvert *bv,
+                             const mr_bprim *p);
+uint32_t mr_raster_carry_entry_bytes(void);
+uint32_t mr_raster_tri_into(const mr_rband *rb, void *slot, uint32_t id, const mr_bvert *bv,
+                            const mr_bprim *p);
 /* The live-list walk of a band (mr_frame.c's primitive lists; tc->n >
  * 0): draws the entries L[0 .. ln) in bin order and keeps the live ones,
  * compacted, in L[0 .. kept). A finished entry (row bytes rows[2 id + 1]

@@ -4211,6 +4211,59 @@ void mr_raster_tri_cached(const mr_rband *rb, mr_tcache *tc, uint32_t id,
     tri_visit_cached(t, rb);
 }
 
+/* The carry cache (mr_frame.c carry_tri): entry t of triangle id, its
+ * tag id + (link << 16). mr_raster_tri_carry visits a hit (the tag's id;
+ * set up in an earlier band of the pass, it continues at row_lo with the
+ * band's flags: the checks of mr_raster_tri_cached, else it is set up
+ * afresh), mr_raster_tri_into sets t up for the band (tag id +
+ * (MR_CARRY_END << 16)) and visits it. Both return 1 when t continues
+ * below the band (its tag kept), else 0 (freed). */
+uint32_t mr_raster_tri_carry(const mr_rband *rb, void *slot, const mr_bvert *bv,
+                             const mr_bprim *p)
+{
+    tri_st *t = (tri_st *)slot;
+    if (t->next_row != rb->row_lo || t->rflags != rb->flags) {
+        tri_setup_visit(rb, t, t->tag | (MR_CARRY_END << 16), bv + (p->v[0] & MR_BV_MASK),
+                        bv + p->v[1], bv + p->v[2]);
+        return t->tag != MR_TAG_NONE;
+    }
+    tri_visit_cached(t, rb);
+    return t->tag != MR_TAG_NONE;
+}
+
+uint32_t mr_raster_tri_into(const mr_rband *rb, void *slot, uint32_t id, const mr_bvert *bv,
+                            const mr_bprim *p)
+{
+    tri_st *t = (tri_st *)slot;
+    tri_setup_visit(rb, t, id | (MR_CARRY_END << 16), bv + (p->v[0] & MR_BV_MASK),
+                    bv + p->v[1], bv + p->v[2]);
+    return t->tag != MR_TAG_NONE;
+}
+
+/* mr_frame.c reads and writes the tag as the entry's first word */
+typedef char mr_carry_tag_first[offsetof(tri_st, tag) == 0 ? 1 : -1];
+
+/* A carry cache entry: tri_st without the walk's lane steps at its end
+ * (only mr_raster_walk's entries make or read them, walk_lanes and
+ * row1_t with a walk row; the carry cache's passes have no walk, which
+ * needs the primitive lists), whole words. */
+#if MR_ROWS_ONE && MR_LANES64
+typedef char mr_lanes_last[offsetof(tri_st, zdx) + sizeof(((tri_st *)0)->zdx) == sizeof(tri_st) &&
+                                   offsetof(tri_st, zdx) ==
+                                       offsetof(tri_st, zdy) + sizeof(((tri_st *)0)->zdy) &&
+                                   offsetof(tri_st, zdy) % 4u == 0
+                               ? 1
+                               : -1];
+#define MR_CARRY_ENTRY offsetof(tri_st, zdy)
+#else
+#define MR_CARRY_ENTRY sizeof(tri_st)
+#endif
+
+uint32_t mr_raster_carry_entry_bytes(void)
+{
+    return (uint32_t)MR_CARRY_ENTRY;
+}
+
 /* An entry of mr_raster_walk that is not a cache hit: 0 finished (its
  * row bytes miss the band and every later one: dropped), else 1 (kept):
  * a state record sets the flags, a triangle is set up and visited (as
