@@ -154,6 +154,8 @@ mr_q30_t mr_rsqrt64(uint64_t x, int *shift)
         sq = r;
         rem = y - r * r;
     }
+#elif MR_SOFT_DIV
+    sq = mr_isqrt64_soft(y, &rem); /* the same root, 32-bit steps */
 #else
     sq = mr_isqrt64(y, &rem);      /* [2^31, 2^32) */
 #endif
@@ -169,6 +171,12 @@ mr_q30_t mr_rsqrt64(uint64_t x, int *shift)
     if (sq > 0xFFFFFFFFu)
         return (mr_q30_t)(n >> 32);
     return (mr_q30_t)mr_udiv64_norm((uint32_t)sq, 0, n, &r);
+#elif MR_SOFT_DIV
+    /* the same quotient by mr_rsqrt_quot_soft (sq in [2^31, 2^32)), or
+     * the shift for sq = 2^32, instead of libgcc's 64-bit division */
+    if (sq > 0xFFFFFFFFu)
+        return (mr_q30_t)((((uint64_t)1 << 61) + (sq >> 1)) >> 32);
+    return (mr_q30_t)mr_rsqrt_quot_soft((uint32_t)sq);
 #else
     return (mr_q30_t)((((uint64_t)1 << 61) + (sq >> 1)) / sq);
 #endif
@@ -178,11 +186,20 @@ mr_q30_t mr_rsqrt64(uint64_t x, int *shift)
 /* sin / cos                                                          */
 /* ---------------------------------------------------------------- */
 
-/* floor(a * b / 2^63) for a, b <= 2^63. */
+/* floor(a * b / 2^63) for a, b <= 2^63 (the products of 32-bit halves
+ * by mr_umul64 where products are 32-bit only: inline instead of
+ * __aeabi_lmul calls) */
 static uint64_t mr_mulq63(uint64_t a, uint64_t b)
 {
     uint64_t al = (uint32_t)a, ah = a >> 32, bl = (uint32_t)b, bh = b >> 32;
+#if MR_MUL32_ONLY
+    uint64_t ll = mr_umul64((uint32_t)al, (uint32_t)bl);
+    uint64_t m1 = mr_umul64((uint32_t)ah, (uint32_t)bl);
+    uint64_t m2 = mr_umul64((uint32_t)al, (uint32_t)bh);
+    uint64_t hh = mr_umul64((uint32_t)ah, (uint32_t)bh);
+#else
     uint64_t ll = al * bl, m1 = ah * bl, m2 = al * bh, hh = ah * bh;
+#endif
     uint64_t t = (ll >> 32) + (uint32_t)m1 + (uint32_t)m2;
     uint64_t lo = (t << 32) | (uint32_t)ll;
     uint64_t hi = hh + (m1 >> 32) + (m2 >> 32) + (t >> 32);

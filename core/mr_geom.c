@@ -281,8 +281,15 @@ static inline __attribute__((always_inline)) void xform3(const mr_q16_t m9[9],
 #if MR_MUL32_ONLY
 /* xform3 for a normal matrix with an element m = 0 (dp->nmat_zeros),
  * the same sums; an element 2^16 (1) adds v itself: */
-static void xform3_skip0(const mr_q16_t m9[9], const mr_q16_t v[3], mr_q16_t out[3])
+static void xform3_skip0(const mr_q16_t m9[9], const mr_q16_t v[3], mr_q16_t out[3],
+                         int ident)
 {
+    if (ident) { /* the identity: terms v 2^16 and 0, sums v and 0 */
+        out[0] = v[0];
+        out[1] = v[1];
+        out[2] = v[2];
+        return;
+    }
     /* one row at a time, an m = 0 element's term (0 in both sums)
      * skipped: normal matrices of axis-aligned model-views are mostly
      * zeros, and each product is ~20 instructions here. The low sum is
@@ -306,6 +313,35 @@ static void xform3_skip0(const mr_q16_t m9[9], const mr_q16_t v[3], mr_q16_t out
     out[0] = t[0];
     out[1] = t[1];
     out[2] = t[2];
+}
+#endif
+
+#if MR_MUL32_ONLY
+/* xform4 of (v[0], v[1], v[2], 2^16) in the same way, for the eye
+ * coordinates of 3-component vertices: the w term m 2^16 adds m to the
+ * high sum and 0 to the low one; the other terms as in xform3_skip0
+ * (the low sum < 3 2^16 + 2^15; an affine model-view's last row alone
+ * has three zeros). */
+static void xform4_w1_skip0(const mr_mat4 *mv, const mr_q16_t v[3], mr_q16_t out[4])
+{
+    mr_q16_t t[4];
+    for (int r = 0; r < 4; r++) {
+        int64_t hi = mv->m[12 + r];
+        uint32_t lo = 0;
+        for (int j = 0; j < 3; j++) {
+            mr_q16_t m = mv->m[j * 4 + r];
+            if (m == MR_Q16_ONE) {
+                hi += v[j];
+            } else if (m != 0) {
+                int64_t p = mr_smul64(m, v[j]);
+                hi += p >> 16;
+                lo += (uint32_t)p & 0xFFFFu;
+            }
+        }
+        t[r] = mr_sat32(hi + ((lo + 0x8000u) >> 16));
+    }
+    for (int r = 0; r < 4; r++)
+        out[r] = t[r];
 }
 #endif
 
@@ -1064,6 +1100,15 @@ typedef struct clip_term {
     int32_t m;
     uint8_t j, s, ns;
 } clip_term;
+
+/* A row of one term as one shift (draw_prep.one_term): clip =
+ * mr_clip_row1(m, obj[j], kl, kh, t, nt), K = k 2^s = kh 2^32 + kl, t =
+ * s + f, nt = 32 - t. */
+typedef struct clip_row1 {
+    int32_t m;
+    uint32_t kl, kh;
+    uint8_t j, t, nt;
+} clip_row1;
 #endif
 
 /* What an indexed MR_TRIANGLES draw call reads per vertex and per
@@ -1097,8 +1142,11 @@ typedef struct draw_prep {
     clip_term t[12];
     uint8_t tn[4], f[4], nf[4];
     uint8_t halves_ok;
-    uint8_t one_term;         /* halves_ok with one term per row: tn = 1, 2, 3, 4 */
+    uint8_t one_term;         /* halves_ok with one term per row (tn = 1, 2, 3,
+                                 4), each of them a clip_row1 in row1 */
+    clip_row1 row1[4];
     uint8_t nmat_zeros;       /* ctx->nmat has an element 0 (xform3_skip0) */
+    uint8_t nmat_ident;       /* ctx->nmat is the identity */
 #endif
     /* last: the fields above stay within the short load offsets of
      * Armv6-M */
@@ -1172,10 +1220,32 @@ static MR_MAYBE_UNUSED void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
         dp->halves_ok = 0;
     dp->one_term = (uint8_t)(dp->halves_ok && dp->tn[0] == 1u && dp->tn[1] == 2u &&
                              dp->tn[2] == 3u && dp->tn[3] == 4u);
+    /* the rows of one term as mr_clip_row1 where its bounds hold (s >= 1
+     * by halves_ok), else the general loop */
+    for (int r = 0; dp->one_term && r < 4; r++) {
+        const clip_term *tp = &dp->t[r];
+        unsigned t = (unsigned)tp->s + dp->f[r];
+        int64_t k = dp->xp.k[r], lim = (int64_t)1 << (62 - tp->s);
+        if (t > 31u || k >= lim || k <= -lim) {
+            dp->one_term = 0;
+            break;
+        }
+        uint64_t K = (uint64_t)k << tp->s; /* k 2^s, |k 2^s| < 2^62 */
+        dp->row1[r].m = tp->m;
+        dp->row1[r].kl = (uint32_t)K;
+        dp->row1[r].kh = (uint32_t)(K >> 32);
+        dp->row1[r].j = tp->j;
+        dp->row1[r].t = (uint8_t)t;
+        dp->row1[r].nt = (uint8_t)(32u - t);
+    }
     dp->nmat_zeros = 0;
-    for (int i = 0; i < 9; i++)
+    dp->nmat_ident = 1;
+    for (int i = 0; i < 9; i++) {
         if (ctx->nmat[i] == 0)
             dp->nmat_zeros = 1;
+        if (ctx->nmat[i] != (i % 4 == 0 ? MR_Q16_ONE : 0))
+            dp->nmat_ident = 0;
+    }
 #endif
 }
 
@@ -1223,23 +1293,13 @@ static __attribute__((noinline)) void clip_w1_rows(const draw_prep *dp, const mr
 static __attribute__((noinline)) void clip_w1_halves(const draw_prep *dp, const mr_q16_t obj[3],
                                                      mr_q16_t clip[4])
 {
-    const clip_term *tp = dp->t;
     if (dp->one_term) {
-        for (int r = 0; r < 4; r++, tp++) {
-            int64_t p = mr_smul64(tp->m, obj[tp->j]);
-            uint32_t pl = (uint32_t)p, ph = (uint32_t)(p >> 32);
-            unsigned sh = tp->s;
-            uint32_t ql = (pl >> sh) | (ph << tp->ns);
-            uint32_t qh = (uint32_t)((int32_t)ph >> sh);
-            uint64_t acc = (uint64_t)dp->xp.k[r] + (((uint64_t)qh << 32) | ql);
-            uint32_t lo = (uint32_t)acc, hi = (uint32_t)(acc >> 32);
-            unsigned f = dp->f[r];
-            uint32_t rl = (lo >> f) | (hi << dp->nf[r]);
-            int32_t rh = (int32_t)hi >> f;
-            clip[r] = rh == ((int32_t)rl >> 31) ? (int32_t)rl : rh < 0 ? INT32_MIN : INT32_MAX;
-        }
+        const clip_row1 *rp = dp->row1;
+        for (int r = 0; r < 4; r++, rp++)
+            clip[r] = mr_clip_row1(rp->m, obj[rp->j], rp->kl, rp->kh, rp->t, rp->nt);
         return;
     }
+    const clip_term *tp = dp->t;
     for (int r = 0; r < 4; r++) {
         /* acc = hi 2^32 + lo, the carry of the low halves' sum added */
         uint32_t lo = (uint32_t)dp->xp.k[r], hi = (uint32_t)((uint64_t)dp->xp.k[r] >> 32);
@@ -1314,12 +1374,13 @@ static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep
         if (bi == MR_NO_VERT)
             return bi;
         mr_q16_t n[3], col[4];
+        const mr_q16_t *nv = dp->nptr + index * dp->nstride;
 #if MR_MUL32_ONLY
         if (dp->nmat_zeros)
-            xform3_skip0(ctx->nmat, dp->nptr + index * dp->nstride, n);
+            xform3_skip0(ctx->nmat, nv, n, dp->nmat_ident);
         else
 #endif
-            xform3(ctx->nmat, dp->nptr + index * dp->nstride, n);
+            xform3(ctx->nmat, nv, n);
         if (dp->normalize)
             normalize_q16(n);
         ctx->stats.vertices_lit++;
@@ -1329,8 +1390,12 @@ static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep
             mr_q16_t eye[4] = {0, 0, 0, MR_Q16_ONE};
             if (dp->need_eye) {
                 const mr_q16_t *o = dp->vptr + index * dp->vstride;
+#if MR_MUL32_ONLY
+                xform4_w1_skip0(&ctx->st.modelview[ctx->st.mv_top], o, eye);
+#else
                 const mr_q16_t obj[4] = {o[0], o[1], o[2], MR_Q16_ONE};
                 xform4(&ctx->st.modelview[ctx->st.mv_top], obj, eye);
+#endif
             }
             mr_light_vertex(ctx, eye, n, lface, col);
         }
@@ -1395,21 +1460,23 @@ MR_HOT int tri_fast(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e0,
     }
     unsigned keep;
 #if MR_MUL32_ONLY
-    if (dp->area32) {
-        /* coordinates in [0, 32767]: |d| <= 32767, each product < 2^30,
+    {
+        /* dp->area32 (draw_indexed's condition for this path here):
+         * coordinates in [0, 32767], |d| <= 32767, each product < 2^30,
          * their difference < 2^31; its sign tested in int32 */
         int32_t ax = pa->x_q4, ay = pa->y_q4;
         int32_t area = ((int32_t)pb->x_q4 - ax) * ((int32_t)pc->y_q4 - ay) -
                        ((int32_t)pc->x_q4 - ax) * ((int32_t)pb->y_q4 - ay);
         keep = area < 0 ? dp->keep_neg : area > 0 ? dp->keep_pos : 0u;
-    } else
-#endif
+    }
+#else
     {
         int64_t ax = pa->x_q4, ay = pa->y_q4;
         int64_t area = ((int64_t)pb->x_q4 - ax) * ((int64_t)pc->y_q4 - ay) -
                        ((int64_t)pc->x_q4 - ax) * ((int64_t)pb->y_q4 - ay);
         keep = area < 0 ? dp->keep_neg : area > 0 ? dp->keep_pos : 0u;
     }
+#endif
     if (keep == 0)
         return 0;
     /* unclipped: y_q4 in [0, dp->ymax] (project_in, project), so a pass
@@ -1606,6 +1673,10 @@ static void draw_indexed(mr_ctx *ctx, int mode, unsigned count, const uint16_t *
         draw_prep dp;
         draw_prep_init(ctx, &dp);
         fast = dp.xp_ok;
+#if MR_MUL32_ONLY
+        /* tri_fast's window areas in 32 bits (frames up to 2048 px) */
+        fast = fast && dp.area32;
+#endif
 #if MR_CFG_PHONG
         if (mr_phong_on(ctx))
             fast = 0;

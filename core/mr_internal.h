@@ -720,6 +720,58 @@ static inline uint32_t mr_isqrt64_norm(uint64_t y, uint64_t *rem)
     *rem = (uint64_t)r;
     return (uint32_t)s;
 }
+
+#endif
+
+#if MR_SOFT_DIV
+/* mr_isqrt64_norm without a hardware divide (mr_rsqrt64 on Armv6-M):
+ * s1 and r1 of the high word (>= 2^30) by the 32-bit bit-by-bit root (16
+ * steps; floor(sqrt(hi)) and hi - s1^2 as the 64-bit one of mr_fixed.c),
+ * q by mr_udiv32_q20_by (s1 in [2^15, 2^16): dn = s1 2^15, the quotient
+ * <= b = 2^16), then the same Karatsuba step: the same s and r.
+ * (tests/test_softdiv.c: against the 64-bit bit-by-bit root.) */
+static inline uint32_t mr_isqrt64_soft(uint64_t y, uint64_t *rem)
+{
+    uint32_t hi = (uint32_t)(y >> 32), lo = (uint32_t)y;
+    uint32_t r1 = hi, x = 0;
+    for (uint32_t bit = 1u << 30; bit != 0; bit >>= 2) {
+        if (r1 >= x + bit) {
+            r1 -= x + bit;
+            x = (x >> 1) + bit;
+        } else {
+            x >>= 1;
+        }
+    }
+    const mr_divisor vx = mr_divisor_norm(x << 15, 15);
+    uint32_t qr, q = mr_udiv32_q20_by(&vx, (r1 << 15) | (lo >> 17), &qr);
+    uint32_t u = ((r1 << 16) | (lo >> 16)) - 2u * q * x;
+    uint64_t s = ((uint64_t)x << 16) + q;
+    int64_t r = (int64_t)(((uint64_t)u << 16) | (lo & 0xFFFFu)) - (int64_t)mr_umul64(q, q);
+    if (r < 0) {
+        r += (int64_t)(2u * s - 1u);
+        s--;
+    }
+    *rem = (uint64_t)r;
+    return (uint32_t)s;
+}
+
+/* floor(n / sq), n = 2^61 + floor(sq / 2), for sq in [2^31, 2^32) (the
+ * quotient of mr_rsqrt64): with h = floor(sq / 2) in [2^30, 2^31) (a
+ * prepared divisor with s = 0), q0 = floor(floor(n / 2) / h) = floor(n /
+ * (2 h)); sq = 2 h or 2 h + 1, and n / (2 h) - n / (2 h + 1) = n / (2 h (2 h
+ * + 1)) < 1 (n < 2^62 < 2 h (2 h + 1)), so the quotient is q0 or q0 - 1,
+ * q0 - 1 exactly when q0 sq > n (q0 sq < 2^30 2^32 in uint64).
+ * (tests/test_softdiv.c: against the 64-bit division.) */
+static inline uint32_t mr_rsqrt_quot_soft(uint32_t sq)
+{
+    const uint32_t h = sq >> 1;
+    const mr_divisor v = mr_divisor_norm(h, 0);
+    uint64_t n = ((uint64_t)1 << 61) + h;
+    uint32_t r, q = mr_udiv64_by(&v, n >> 1, &r);
+    if (mr_umul64(q, sq) > n)
+        q--;
+    return q;
+}
 #endif
 
 /* a / d truncated toward zero (C), d > 0; *rem = a % d (the sign of a). */
@@ -867,6 +919,46 @@ mr_matrix_clip_w1(const mr_clipprep *xp, const mr_q16_t obj[3], mr_q16_t clip[4]
     clip[1] = c1;
     clip[2] = c2;
     clip[3] = c3;
+}
+/* A row of mr_matrix_clip_w1 with one term, sat32((floor(m o / 2^s) +
+ * k) >> f) for 1 <= s, 1 <= s + f = t <= 31 and |k| < 2^(62 - s), as
+ * sat32((m o + K) >> t) with K = k 2^s = kh 2^32 + kl: floor((floor(p /
+ * 2^s) + k) / 2^f) = floor((p + k 2^s) / 2^(s+f)) for integers p, k
+ * (floor(x / 2^s) + k = floor((x + k 2^s) / 2^s), and two floored
+ * divisions by powers of two are one), and |p + K| < 2^62 + 2^62 as |p| =
+ * |m o| <= 2^31 2^31, so the sum is exact in 64 bits (here in 32-bit
+ * halves with the low one's carry, nt = 32 - t); the shifted value is
+ * an int32 exactly when its high half is the low half's sign, else it
+ * saturates by the high half's sign. (tests/test_softdiv.c: against the
+ * 64-bit form.) */
+static inline int32_t mr_clip_row1(int32_t m, int32_t o, uint32_t kl, uint32_t kh,
+                                   unsigned t, unsigned nt)
+{
+    int64_t p = mr_smul64(m, o);
+    uint32_t lo = (uint32_t)p, hi = (uint32_t)((uint64_t)p >> 32), rl;
+    int32_t rh;
+#if defined(MR_SMUL64_T1) && MR_SMUL64_T1
+    /* the same in Thumb-1 (GCC's carry is a compare and three more) */
+    __asm__(MR_SMUL64_UNIFIED
+            "adds  %[lo], %[lo], %[kl]\n\t"
+            "adcs  %[hi], %[kh]\n\t"
+            "movs  %[rh], %[hi]\n\t"
+            "asrs  %[rh], %[t]\n\t"
+            "lsrs  %[lo], %[t]\n\t"
+            "lsls  %[hi], %[nt]\n\t"
+            "orrs  %[hi], %[lo]" MR_SMUL64_DIVIDED
+            : [lo] "+l"(lo), [hi] "+l"(hi), [rh] "=&l"(rh)
+            : [kl] "l"(kl), [kh] "l"(kh), [t] "l"(t), [nt] "l"(nt)
+            : "cc");
+    rl = hi;
+#else
+    uint32_t pl = lo;
+    lo += kl;
+    hi += kh + (lo < pl);
+    rl = (lo >> t) | (hi << nt);
+    rh = (int32_t)hi >> t;
+#endif
+    return rh == ((int32_t)rl >> 31) ? (int32_t)rl : rh < 0 ? INT32_MIN : INT32_MAX;
 }
 /* Reset stacks to identity (called by mr_init). */
 void mr_matrix_init(mr_state *st);

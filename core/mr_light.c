@@ -95,9 +95,8 @@ static inline int32_t mr__scale_pow2(int64_t a, int sh)
  * u = 0. */
 static void mr__unit3(const int32_t d[3], mr_q30_t u[3])
 {
-    uint64_t sq = (uint64_t)((int64_t)d[0] * d[0]) +
-                  (uint64_t)((int64_t)d[1] * d[1]) +
-                  (uint64_t)((int64_t)d[2] * d[2]);
+    uint64_t sq = (uint64_t)mr_smul64(d[0], d[0]) + (uint64_t)mr_smul64(d[1], d[1]) +
+                  (uint64_t)mr_smul64(d[2], d[2]);
     int sh, i;
     mr_q30_t r;
     if (sq == 0) {
@@ -114,13 +113,13 @@ static void mr__unit3(const int32_t d[3], mr_q30_t u[3])
         const int s = -sh;
         const int64_t half = (int64_t)1 << (s - 1);
         for (i = 0; i < 3; i++) {
-            int64_t v = ((int64_t)d[i] * r + half) >> s;
+            int64_t v = (mr_smul64(d[i], r) + half) >> s;
             u[i] = (mr_q30_t)(v > MR_Q30_ONE ? MR_Q30_ONE : v < -MR_Q30_ONE ? -MR_Q30_ONE : v);
         }
         return;
     }
     for (i = 0; i < 3; i++) {
-        int32_t c = mr__scale_pow2((int64_t)d[i] * r, sh);
+        int32_t c = mr__scale_pow2(mr_smul64(d[i], r), sh);
         u[i] = c > MR_Q30_ONE ? MR_Q30_ONE : c < -MR_Q30_ONE ? -MR_Q30_ONE : c;
     }
 }
@@ -136,7 +135,7 @@ static mr_q16_t mr__recip_q32(uint64_t x)
     if (x == 0)
         return MR_Q16_MAX;
     r = mr_rsqrt64(x, &sh);
-    r2 = (uint64_t)((int64_t)r * r);
+    r2 = (uint64_t)mr_smul64(r, r);
     s = 12 - 2 * sh;
     if (s <= 0)
         return MR_Q16_MAX; /* x <= 2^16 * 2^-2sh..., i.e. 1/x huge */

@@ -33,12 +33,19 @@
 /* helpers                                                            */
 /* ---------------------------------------------------------------- */
 
-/* sum a[i * sa] * b[i * sb] over i < n (n <= 4), Q16, one rounding. */
+/* sum a[i * sa] * b[i * sb] over i < n (n <= 4), Q16, one rounding.
+ * Where products are 32-bit only (each 64-bit one ~20 instructions) a
+ * factor 0 skips its term (0 in both sums): the matrices are mostly
+ * zeros. */
 static int32_t mr_dot_q16(const int32_t *a, int sa, const int32_t *b, int sb, int n)
 {
     int64_t hi = 0, lo = 0;
     int i;
     for (i = 0; i < n; i++) {
+#if MR_MUL32_ONLY
+        if (a[i * sa] == 0 || b[i * sb] == 0)
+            continue;
+#endif
         int64_t p = mr_smul64(a[i * sa], b[i * sb]);
         hi += p >> 16;      /* |p >> 16| < 2^46 */
         lo += p & 0xFFFF;
@@ -133,7 +140,7 @@ static void mr_mul_basis_q30(mr_mat4 *m, const int32_t R[3][3])
         for (col = 0; col < 3; col++) {
             int64_t hi = 0, lo = 0;
             for (k = 0; k < 3; k++) {
-                int64_t p = (int64_t)m->m[k * 4 + row] * R[k][col];
+                int64_t p = mr_smul64(m->m[k * 4 + row], R[k][col]);
                 hi += p >> 30;
                 lo += p & 0x3FFFFFFF;
             }
@@ -297,7 +304,7 @@ static void xmat_mul(mr_xmat4 *out, const mr_xmat4 *a, const mr_xmat4 *b)
             int ex[4], emin = 1000;
             for (k = 0; k < 4; k++) {
                 int32_t am = a->m[k * 4 + row], bm = b->m[col * 4 + k];
-                p[k] = (int64_t)am * bm;
+                p[k] = mr_smul64(am, bm);
                 ex[k] = a->e[k * 4 + row] + b->e[col * 4 + k];
                 if (p[k] != 0 && ex[k] < emin)
                     emin = ex[k];

@@ -7,7 +7,9 @@
  * range and at random, mr_udiv64_32, project's 1/w (mr_invw_soft), the
  * soft mr_sdiv64 and mr_sdiv64_by (prepared divisors, mr_divisor_x2),
  * the 32-bit divisions of quotients below 2^20 (mr_udiv32_q20_by,
- * mr_floor_div32_by), mr_udiv64_q_by (with mr_udiv64_32's cases).
+ * mr_floor_div32_by), mr_udiv64_q_by (with mr_udiv64_32's cases),
+ * mr_geom.c's one-term clip row (mr_clip_row1), mr_rsqrt64's root and
+ * quotient (mr_isqrt64_soft, mr_rsqrt_quot_soft).
  */
 #define MR_SOFT_DIV 1 /* the soft routines, compiled here (the host core has none) */
 #include <stdint.h>
@@ -264,6 +266,118 @@ static void t_proj_num(void)
     MR_CHECK(bad == 0);
 }
 
+/* mr_clip_row1 against the row of mr_matrix_clip_w1 it replaces,
+ * sat32((floor(m o / 2^s) + k) >> f) in int64, over its whole range
+ * (1 <= s, s + f <= 31, |k| < 2^(62 - s)), the extremes of m, o and k
+ * included */
+static void t_clip_row1(void)
+{
+    static const int32_t ext[] = {0, 1, -1, INT32_MAX, INT32_MIN, 65536, -65536};
+    unsigned bad = 0;
+    for (unsigned i = 0; i < 4000000u; i++) {
+        unsigned s = 1u + rnd32() % 31u, f = rnd32() % (32u - s), t = s + f;
+        int32_t m = (int32_t)rnd_below(0xFFFFFFFFu), o = (int32_t)rnd_below(0xFFFFFFFFu);
+        if ((i & 7u) == 0)
+            m = ext[rnd32() % 7u];
+        if ((i & 7u) == 1)
+            o = ext[rnd32() % 7u];
+        int64_t lim = (int64_t)1 << (62 - s);
+        int64_t k = (int64_t)(rnd64() % (uint64_t)lim);
+        if ((i & 15u) == 2)
+            k = lim - 1 - (int64_t)(rnd32() & 3u);
+        else if ((i & 3u) == 3)
+            k >>= rnd32() % 62u;
+        if (rnd32() & 1u)
+            k = -k;
+        int64_t v = (mr_smul64(m, o) >> s) + k;
+        int32_t want = mr_sat32(v >> f);
+        uint64_t K = (uint64_t)k << s;
+        int32_t got = mr_clip_row1(m, o, (uint32_t)K, (uint32_t)(K >> 32), t, 32u - t);
+        bad += got != want;
+    }
+    MR_CHECK(bad == 0);
+}
+
+/* mr_isqrt64_soft against the 64-bit bit-by-bit root: the cases of
+ * test_div.c's mr_isqrt64_norm test (ends of the range, remainders 0, 1,
+ * 2 s - 1, 2 s around s^2, the squares of the high word's root) and
+ * random y in [2^62, 2^64) */
+static uint64_t isqrt_ref(uint64_t n, uint64_t *rem)
+{
+    uint64_t res = 0, bit = (uint64_t)1 << 62;
+    while (bit > n)
+        bit >>= 2;
+    while (bit != 0) {
+        if (n >= res + bit) {
+            n -= res + bit;
+            res = (res >> 1) + bit;
+        } else {
+            res >>= 1;
+        }
+        bit >>= 2;
+    }
+    *rem = n;
+    return res;
+}
+
+static int check_isqrt(uint64_t y)
+{
+    uint64_t r, rr, s = mr_isqrt64_soft(y, &r), sr = isqrt_ref(y, &rr);
+    if (s == sr && r == rr)
+        return 0;
+    fprintf(stderr, "mr_isqrt64_soft(%llu) = %llu rem %llu, not %llu rem %llu\n",
+            (unsigned long long)y, (unsigned long long)s, (unsigned long long)r,
+            (unsigned long long)sr, (unsigned long long)rr);
+    return 1;
+}
+
+static void t_isqrt_soft(void)
+{
+    int bad = 0;
+    bad += check_isqrt((uint64_t)1 << 62);
+    bad += check_isqrt(UINT64_MAX);
+    bad += check_isqrt(((uint64_t)1 << 63) - 1u);
+    bad += check_isqrt((uint64_t)1 << 63);
+    for (int i = 0; i < 400000; i++) {
+        uint64_t sv = i < 1000 ? 0x80000000u + (uint32_t)i
+                      : i < 2000 ? 0xFFFFFFFFu - (uint32_t)(i - 1000)
+                                 : 0x80000000u | rnd32();
+        uint64_t sq = sv * sv;
+        uint64_t ks[4] = {0, 1, 2 * sv - 1u, 2 * sv};
+        for (int j = 0; j < 4; j++)
+            bad += check_isqrt(sq + ks[j]);
+        if (sv > 0x80000000u) /* y >= 2^62 */
+            bad += check_isqrt(sq - 1u);
+    }
+    for (uint32_t s1 = 0x8000u; s1 <= 0xFFFFu; s1++) {
+        uint64_t h = (uint64_t)s1 * s1;
+        for (int j = 0; j < 3; j++) {
+            uint64_t hh = h + (j == 2 ? 2u * s1 : (uint32_t)j);
+            bad += check_isqrt((hh << 32) | 0);
+            bad += check_isqrt((hh << 32) | 0xFFFFFFFFu);
+            bad += check_isqrt((hh << 32) | rnd32());
+        }
+    }
+    for (int i = 0; i < 3000000; i++)
+        bad += check_isqrt(rnd64() | ((uint64_t)1 << (62 + (rnd32() & 1u))));
+    MR_CHECK(bad == 0);
+}
+
+/* mr_rsqrt_quot_soft against the 64-bit division: the ends, both
+ * parities around powers of two, random sq in [2^31, 2^32) */
+static void t_rsqrt_quot(void)
+{
+    unsigned bad = 0;
+    for (uint64_t i = 0; i < 6000000u; i++) {
+        uint32_t sq = i < 1000 ? 0x80000000u + (uint32_t)i
+                      : i < 2000 ? 0xFFFFFFFFu - (uint32_t)(i - 1000)
+                                 : 0x80000000u | rnd32();
+        uint64_t n = ((uint64_t)1 << 61) + (sq >> 1);
+        bad += mr_rsqrt_quot_soft(sq) != (uint32_t)(n / sq);
+    }
+    MR_CHECK(bad == 0);
+}
+
 int main(void)
 {
     MR_RUN(t_reciprocal);
@@ -273,5 +387,8 @@ int main(void)
     MR_RUN(t_sdiv64);
     MR_RUN(t_div32_q20);
     MR_RUN(t_proj_num);
+    MR_RUN(t_clip_row1);
+    MR_RUN(t_isqrt_soft);
+    MR_RUN(t_rsqrt_quot);
     return mr_test_end("test_softdiv");
 }
