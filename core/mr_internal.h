@@ -378,10 +378,59 @@ static inline mr_divisor mr_divisor_of20(uint32_t d)
 
 #if MR_SOFT_DIV && MR_ASM_T1
 /* c[k] = the perspective colour of channel k of a segment end from its
- * c*q plane value cqk and q (1 <= q < 2^31): mr_raster.c's persp_col of
- * each with q prepared once by mr_divisor_of; Thumb-1 assembly
+ * c*q plane value cqk and max(q, 1) (q < 2^31): mr_raster.c's persp_col
+ * of each with q prepared once by mr_divisor_of; Thumb-1 assembly
  * (mr_softdiv.c) with the divisor in registers for the three channels. */
 void mr_persp_rgb_t1(int32_t c[3], int32_t q, uint32_t cq0, uint32_t cq1, uint32_t cq2);
+/* Its fast channel's pieces, also inlined by mr_raster.c's
+ * mr_rows_zsq565_t1 (the proofs at mr_persp_rgb_t1, mr_softdiv.c):
+ * MR_PT1_RCP_FAST(k): R (r6) of dn (r4) with 2^15 in r1 and 4096 in r5,
+ * from the words 2^15, 2^31, 4096, mr_rcp_tab - 512 at the word-aligned
+ * local label k (adr: after the code, within 1020 bytes); r3, r7
+ * clobbered. MR_PT1_FAST_DIGITS(ks, s15, s12): for 0 <= cq (r2) < T and
+ * shift s (s15 = 15 - s, s12 = 12 + s) the colour d + 2^15 into r3 (the
+ * first digit est 2^12, 2^12 more with its correction; the second added
+ * by adds, its carry with 2^15 by adcs), r2 and r7 clobbered (labels
+ * ks). mr_persp_slow1_t1: the colour of any other cq
+ * (r2) for s = 1 into r3 (r1 = 2^15 and r5 = 4096 again; r2, r7, lr
+ * clobbered). */
+#define MR_PT1_RCP_FAST(k)                                                     \
+    "adr   r7, " k "\n\t"                                                      \
+    "ldm   r7!, {r1, r3, r5, r6}\n\t"                                          \
+    "lsrs  r7, r4, #22\n\t"                                                    \
+    "lsls  r7, r7, #1\n\t"                                                     \
+    "ldrh  r6, [r6, r7]\n\t" /* x */                                           \
+    "lsrs  r7, r4, #15\n\t"                                                    \
+    "adds  r7, r7, #1\n\t" /* D */                                             \
+    "muls  r7, r6, r7\n\t" /* D x <= 2^31 */                                   \
+    "subs  r7, r3, r7\n\t" /* e = 2^31 - D x */                                \
+    "lsrs  r7, r7, #8\n\t"                                                     \
+    "muls  r7, r6, r7\n\t"                                                     \
+    "lsrs  r7, r7, #23\n\t"                                                    \
+    "adds  r6, r6, r7\n\t" /* R */
+#define MR_PT1_FAST_DIGITS(ks, s15, s12)                                       \
+    "lsrs  r7, r2, #" s15 "\n\t"                                               \
+    "muls  r7, r6, r7\n\t"                                                     \
+    "lsrs  r7, r7, #19\n\t"                                                    \
+    "lsls  r3, r7, #12\n\t"                                                    \
+    "muls  r7, r4, r7\n\t"                                                     \
+    "lsls  r2, r2, #" s12 "\n\t"                                               \
+    "subs  r2, r2, r7\n\t"                                                     \
+    "cmp   r2, r4\n\t"                                                         \
+    "blo   .Lpt1_f1_" ks "\n\t"                                                \
+    "subs  r2, r2, r4\n\t"                                                     \
+    "adds  r3, r3, r5\n"                                                       \
+    ".Lpt1_f1_" ks ":\n\t"                                                     \
+    "lsrs  r7, r2, #15\n\t"                                                    \
+    "muls  r7, r6, r7\n\t"                                                     \
+    "lsrs  r7, r7, #19\n\t"                                                    \
+    "adds  r3, r3, r7\n\t"                                                     \
+    "muls  r7, r4, r7\n\t"                                                     \
+    "lsls  r2, r2, #12\n\t"                                                    \
+    "subs  r2, r2, r7\n\t"                                                     \
+    "cmp   r2, r4\n\t"                                                         \
+    "adcs  r3, r3, r1\n\t"
+void mr_persp_slow1_t1(void);
 #endif
 
 /* floor((r 2^b + lo) / dn), 1 <= b <= 12, lo < 2^b, r < dn; r becomes the

@@ -2657,13 +2657,15 @@ __asm__(".syntax unified\n\t"
 #endif
         );
 /* mr_rows_zs565_t1's rows: the colour and depth row of the first (left
- * at the row after the last), their pitches in bytes, the row count (>= 1)
- * and the last pixel of a row */
+ * at the row after the last), the row count (>= 1), their pitches in
+ * bytes and the last pixel of a row (the count before the pitches: one
+ * ldm and one stm step the rows and count down, MR_RS_T1_NEXT) */
 typedef struct mr_rows_t1 {
     uint8_t *crow;
     mr_z16_t *zrow;
+    int32_t n;
     uint32_t pitch, zpitch;
-    int32_t n, W1;
+    int32_t W1;
 } mr_rows_t1;
 /* The rows of a depth-tested smooth affine RGB565 triangle (tri_rows_t,
  * mode 3) up to its next side switch: rp->n >= 1 rows from t's walk on,
@@ -2672,8 +2674,8 @@ typedef struct mr_rows_t1 {
  * mr_row_step_zc_t1's code and crow, zrow by their pitches; rp->crow and
  * rp->zrow left at the row after the last.
  * AAPCS: r0 = t, r1 = rp; r4-r11 saved (pushed, r8-r11 through r4-r7),
- * a 32-byte frame: [sp] t, [sp, #4] crow, #8 zrow, #12 pitch, #16 zpitch
- * (bytes), #20 rows left, #24 W1 (rp's fields in that order), #28 rp.
+ * a 32-byte frame: [sp] t, [sp, #4] crow, #8 zrow, #12 rows left, #16
+ * pitch, #20 zpitch (bytes), #24 W1 (rp's fields in that order), #28 rp.
  * The pixel loop's registers as in span565_zs_t1: r1 z, r2 r, r3 G = g
  * 2^8, r4 ce, r5 ze, r6 the byte offset 2 k (2 (lo - hi' - 1) up to -2,
  * hi' = min(hi, W1)), r0 and r7 temporaries; b in ip, the steps gxz,
@@ -2682,25 +2684,23 @@ typedef struct mr_rows_t1 {
 void mr_rows_zs565_t1(tri_st *t, mr_rows_t1 *rp);
 typedef char mr_rows_t1_layout[(offsetof(mr_rows_t1, crow) == 0 &&
                                 offsetof(mr_rows_t1, zrow) == 4 &&
-                                offsetof(mr_rows_t1, pitch) == 8 &&
-                                offsetof(mr_rows_t1, zpitch) == 12 &&
-                                offsetof(mr_rows_t1, n) == 16 && offsetof(mr_rows_t1, W1) == 20 &&
+                                offsetof(mr_rows_t1, n) == 8 &&
+                                offsetof(mr_rows_t1, pitch) == 12 &&
+                                offsetof(mr_rows_t1, zpitch) == 16 && offsetof(mr_rows_t1, W1) == 20 &&
                                 sizeof(mr_rows_t1) == 24)
                                    ? 1
                                    : -1];
 /* the rows functions' next row (frame as there): crow, zrow stepped, the
- * rows left counted down, back to row while some are left, else crow and
- * zrow stored to rp */
+ * rows left counted down (add rd, sp keeps the flags), back to row while
+ * some are left, else crow and zrow stored to rp */
 #define MR_RS_T1_NEXT(row)                                                     \
     "add   r0, sp, #4\n\t"                                                     \
-    "ldm   r0!, {r1, r2, r3, r4}\n\t" /* crow zrow pitch zpitch */             \
-    "adds  r1, r1, r3\n\t"                                                     \
-    "adds  r2, r2, r4\n\t"                                                     \
-    "subs  r0, #16\n\t"                                                        \
-    "stm   r0!, {r1, r2}\n\t"                                                  \
-    "ldr   r0, [sp, #20]\n\t"                                                  \
-    "subs  r0, #1\n\t"                                                         \
-    "str   r0, [sp, #20]\n\t"                                                  \
+    "ldm   r0!, {r1, r2, r3, r4, r5}\n\t" /* crow zrow n pitch zpitch */       \
+    "adds  r1, r1, r4\n\t"                                                     \
+    "adds  r2, r2, r5\n\t"                                                     \
+    "subs  r3, #1\n\t"                                                         \
+    "add   r0, sp, #4\n\t"                                                     \
+    "stm   r0!, {r1, r2, r3}\n\t"                                              \
     "bne   " row "\n\t"                                                        \
     "ldr   r0, [sp, #28]\n\t"                                                  \
     "stm   r0!, {r1, r2}\n\t" /* rp->crow, rp->zrow */
@@ -2722,7 +2722,7 @@ __asm__(".syntax unified\n\t"
         "sub   sp, #32\n\t"
         "str   r0, [sp]\n\t"
         "str   r1, [sp, #28]\n\t"
-        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow pitch zpitch n W1 */
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow n pitch zpitch W1 */
         "add   r1, sp, #4\n\t"
         "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
         "mov   lr, r7\n\t"
@@ -2831,7 +2831,7 @@ __asm__(".syntax unified\n\t"
         "str   r0, [sp]\n\t"
         "str   r1, [sp, #28]\n\t"
         "mov   lr, r2\n\t"
-        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow pitch zpitch n W1 */
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow n pitch zpitch W1 */
         "add   r1, sp, #4\n\t"
         "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
         "movs  r1, #140\n\t"
@@ -2917,38 +2917,46 @@ __asm__(".syntax unified\n\t"
  * 16, c = e. The C loop's segments are these (its one-segment branch is
  * the first with xe = hi'); where its n is 0 (x = hi') it draws the one
  * pixel x with c and its steps do not matter, so neither its colours at
- * xe (they are c's) nor the steps are computed here.
+ * xe (they are c's) nor the steps are computed here. A span of one
+ * segment (hi' - lo < 16: x = lo, xe = hi', u = n) has a path of its own
+ * (.Lrq_span): the draw's ce, ze and byte offset computed first and kept
+ * in the frame, mr_persp_rgb_t1's code for s = 1 inlined at both ends
+ * (MR_RQ_T1_PERSP, the same integers; the other q by the call), the
+ * plane values at lo by one ldm; longer spans take the segment loop
+ * (.Lrq_long).
  * Steps: v = e - c, |v| < 2^24 (colours in [0, 2^24)), 1 <= n <= 16;
- * n = 16 as seg_div (v / 16 by shifts), n < 16 by sdiv_small's two
- * 12-bit digits of |v| with M = ceil(2^20 / n) from .Lrq_rcp (its proof
- * holds for n = 1 too: M = 2^20 exact, a M < 2^32 for a < 2^12, the
- * digits are |v|'s own) and negated for v < 0: the quotient of seg_div.
+ * n = 2^k (1, 2, 4, 8, 16; k from .Lrq_rcp) by shifts (MR_RQ_T1_STEP2K,
+ * C truncation as seg_div's v / 16 and sdiv_small's quotient), the other
+ * n < 16 by sdiv_small's two 12-bit digits of |v| with M = ceil(2^20 /
+ * n) from .Lrq_rcp (M > 4, so one compare tells the two kinds apart),
+ * negated for v < 0: the quotient of seg_div.
  * AAPCS: r0 = t, r1 = rp; r4-r11 saved (pushed, r8-r11 through r4-r7),
- * an 84-byte frame (80 used, sp 8-byte aligned at the calls): [sp]
+ * a 100-byte frame (sp 8-byte aligned at the calls): [sp]
  * mr_persp_rgb_t1's fifth argument, #4 .. #28 as
- * mr_rows_zs565_t1's #4 .. #28 (crow zrow pitch zpitch, rows left, W1,
+ * mr_rows_zs565_t1's #4 .. #28 (crow zrow, rows left, pitch zpitch, W1,
  * rp: MR_RS_T1_NEXT), #32 t, #36 c[0..2], #48 e[0..2], #60 lo, #64 hi',
- * #68 x, #72 zs. gxz in r8 for all the rows; the segment's steps dr,
- * dg 2^8, db in r9-r11 (mr_persp_rgb_t1 uses only r0-r7, ip and lr,
- * and keeps r4-r7: n stays in r4 across its call). The pixel loop's
- * registers as in mr_rows_zs565_t1; the step divisions: r4 n, r5 M,
- * r0-r2 temporaries. Conditional branches reach 256 bytes: the row's
- * empty-span path and step lie before the span code, which returns to
- * them by b. */
+ * #68 x, #72 zs (the one-segment path: z), #76 n, #80 ce, #84 ze, #88
+ * the byte offset (the one-segment path). gxz in r8 for all the rows;
+ * the segment's steps dr, dg 2^8, db in r9-r11 (mr_persp_rgb_t1 uses
+ * only r0-r7, ip and lr, and keeps r4-r7: n stays in r4 across its call
+ * on the segment loop; the inlined code takes r9 for cq1 before the
+ * steps). The pixel loop's registers as in mr_rows_zs565_t1; the step
+ * divisions: r4 n, r5 M (or r4 32 - k, r5 k), r0-r2 temporaries.
+ * Conditional branches reach 256 bytes: the row's empty-span path and
+ * step lie before the span code, which returns to them by b. */
 void mr_rows_zsq565_t1(tri_st *t, mr_rows_t1 *rp);
 /* floor(r0 / n) for r0 < 2^24, n < 16 (sdiv_small's digits): r4 = n,
  * r5 = M; r1, r2 clobbered */
 #define MR_RQ_T1_UDIV                                                          \
     "lsrs  r1, r0, #12\n\t"                                                    \
     "muls  r1, r5, r1\n\t"                                                     \
-    "lsrs  r1, r1, #20\n\t" /* the high digit */                               \
+    "lsrs  r1, r1, #20\n\t"                                                    \
+    "lsls  r1, r1, #12\n\t" /* the high digit 2^12 */                          \
     "movs  r2, r1\n\t"                                                         \
     "muls  r2, r4, r2\n\t"                                                     \
-    "lsls  r2, r2, #12\n\t"                                                    \
     "subs  r0, r0, r2\n\t" /* the second partial dividend */                   \
     "muls  r0, r5, r0\n\t"                                                     \
     "lsrs  r0, r0, #20\n\t"                                                    \
-    "lsls  r1, r1, #12\n\t"                                                    \
     "orrs  r0, r1\n\t"
 /* one channel's step (k: its labels) from e (eoff) and c (coff) into
  * hreg, after the instruction sh (green: times 2^8); v < 0 divides -v
@@ -2963,16 +2971,100 @@ void mr_rows_zsq565_t1(tri_st *t, mr_rows_t1 *rp);
     "negs  r0, r0\n\t" MR_RQ_T1_UDIV                                           \
     "negs  r0, r0\n"                                                           \
     ".Lrq_st" k ":\n\t" sh "mov   " hreg ", r0\n\t"
-/* the same for n = 16: v / 16 (C truncation) = (v + (v < 0 ? 15 : 0)) >>
- * 4 (arithmetic); r0, r1 clobbered */
-#define MR_RQ_T1_STEP16(eoff, coff, sh, hreg)                                  \
+/* the same for n = 2^k (k = 0 .. 4 in r5, 32 - k in r4): v / 2^k (C
+ * truncation) = (v + (v < 0 ? 2^k - 1 : 0)) >> k (arithmetic; |v| <
+ * 2^24), 2^k - 1 = (2^32 - 1) >> (32 - k) (a register shift by 32 gives
+ * 0); r0, r1 clobbered */
+#define MR_RQ_T1_STEP2K(eoff, coff, sh, hreg)                                  \
     "ldr   r0, [sp, #" eoff "]\n\t"                                            \
     "ldr   r1, [sp, #" coff "]\n\t"                                            \
     "subs  r0, r0, r1\n\t"                                                     \
     "asrs  r1, r0, #31\n\t"                                                    \
-    "lsrs  r1, r1, #28\n\t"                                                    \
+    "lsrs  r1, r1, r4\n\t"                                                     \
     "adds  r0, r0, r1\n\t"                                                     \
-    "asrs  r0, r0, #4\n\t" sh "mov   " hreg ", r0\n\t"
+    "asrs  r0, r0, r5\n\t" sh "mov   " hreg ", r0\n\t"
+/* the steps (e - c) / n of the three channels into r9-r11 (dg 2^8), n
+ * in r4 (labels k); r0-r2, r4, r5 clobbered */
+#define MR_RQ_T1_DIV(k)                                                        \
+    "ldr   r5, =.Lrq_rcp - 4\n\t"                                              \
+    "lsls  r0, r4, #2\n\t"                                                     \
+    "ldr   r5, [r5, r0]\n\t" /* M, or k for n = 2^k */                         \
+    "cmp   r5, #4\n\t"                                                         \
+    "bhi   9f\n\t"                                                             \
+    "movs  r4, #32\n\t"                                                        \
+    "subs  r4, r4, r5\n\t" /* 32 - k */                                        \
+    MR_RQ_T1_STEP2K("48", "36", "", "r9")                                      \
+    MR_RQ_T1_STEP2K("52", "40", "lsls  r0, r0, #8\n\t", "r10")                 \
+    MR_RQ_T1_STEP2K("56", "44", "", "r11")                                     \
+    "b     10f\n"                                                             \
+    "9:\n\t"                                                                  \
+    MR_RQ_T1_STEP("0" k, "48", "36", "", "r9")                                 \
+    MR_RQ_T1_STEP("1" k, "52", "40", "lsls  r0, r0, #8\n\t", "r10")            \
+    MR_RQ_T1_STEP("2" k, "56", "44", "", "r11")                                \
+    "10:\n\t"
+/* one channel of MR_RQ_T1_PERSP (cq in r2, the colour stored to [sp,
+ * #off]): mr_persp_rgb_t1's fast channel for s = 1, its other cq by
+ * mr_persp_slow1_t1 */
+#define MR_RQ_T1_PCH(ks, off)                                                  \
+    "cmp   r2, ip\n\t"                                                         \
+    "blo   .Lrq_pf_" ks "\n\t"                                                 \
+    "bl    mr_persp_slow1_t1\n\t"                                              \
+    "b     .Lrq_ps_" ks "\n"                                                   \
+    ".Lrq_pf_" ks ":\n\t" MR_PT1_FAST_DIGITS("rq" ks, "14", "13")              \
+    ".Lrq_ps_" ks ":\n\t"                                                      \
+    "str   r3, [sp, #" off "]\n\t"
+/* mr_persp_rgb_t1 of r5 = q, r2 = cq0, r3 = cq1, [sp] = cq2 into [sp,
+ * #off0 .. off2] (labels k): its code for q in [2^29, 2^30) (s = 1, the
+ * most common) inlined, cq1 kept in r9; any other q by the call. r0-r7,
+ * r9, ip and lr clobbered */
+#define MR_RQ_T1_PERSP(k, off0, off1, off2)                                    \
+    "lsrs  r7, r5, #29\n\t"                                                    \
+    "cmp   r7, #1\n\t"                                                         \
+    "beq   .Lrq_p1_" k "\n\t"                                                  \
+    "movs  r1, r5\n\t"                                                         \
+    "add   r0, sp, #" off0 "\n\t"                                              \
+    "bl    mr_persp_rgb_t1\n\t"                                                \
+    "b     .Lrq_pe_" k "\n"                                                    \
+    ".Lrq_p1_" k ":\n\t"                                                       \
+    "mov   r9, r3\n\t"                                                         \
+    "lsrs  r7, r5, #9\n\t"                                                     \
+    "subs  r7, r5, r7\n\t"                                                     \
+    "mov   ip, r7\n\t" /* T */                                                 \
+    "lsls  r4, r5, #1\n\t" /* dn */                                            \
+    MR_PT1_RCP_FAST(".Lrq_k")                                                  \
+    MR_RQ_T1_PCH(k "0", off0)                                                  \
+    "mov   r2, r9\n\t"                                                         \
+    MR_RQ_T1_PCH(k "1", off1)                                                  \
+    "ldr   r2, [sp]\n\t"                                                       \
+    MR_RQ_T1_PCH(k "2", off2)                                                  \
+    ".Lrq_pe_" k ":\n\t"
+/* the pixel loop of a segment: r1 z, r2-r3, ip the colours (r3 as G
+ * before its shift), r4 ce, r5 ze, r6 the byte offset */
+#define MR_RQ_T1_PIXELS                                                        \
+    "mov   ip, r7\n\t"                                                         \
+    "lsls  r3, r3, #8\n"                                                       \
+    "6:\n\t"                                                                  \
+    "ldrh  r7, [r5, r6]\n\t"                                                   \
+    "lsrs  r0, r1, #14\n\t"                                                    \
+    "cmp   r0, r7\n\t"                                                         \
+    "bhs   7f\n\t"                                                             \
+    "strh  r0, [r5, r6]\n\t"                                                   \
+    "lsrs  r0, r2, #19\n\t"                                                    \
+    "lsls  r0, r0, #11\n\t"                                                    \
+    "lsrs  r7, r3, #26\n\t"                                                    \
+    "lsls  r7, r7, #5\n\t"                                                     \
+    "orrs  r0, r0, r7\n\t"                                                     \
+    "mov   r7, ip\n\t"                                                         \
+    "lsrs  r7, r7, #19\n\t"                                                    \
+    "orrs  r0, r0, r7\n\t"                                                     \
+    "strh  r0, [r4, r6]\n"                                                     \
+    "7:\n\t"                                                                  \
+    "add   r1, r8\n\t"                                                         \
+    "add   r2, r9\n\t"                                                         \
+    "add   r3, r10\n\t"                                                        \
+    "add   ip, r11\n\t"                                                        \
+    "adds  r6, r6, #2\n\t"                                                     \
+    "bne   6b\n\t"
 __asm__(".syntax unified\n\t"
         ".thumb\n\t"
         ".pushsection .text.mr_rows_zsq565_t1,\"ax\",%progbits\n\t"
@@ -2988,10 +3080,10 @@ __asm__(".syntax unified\n\t"
         "mov   r6, r10\n\t"
         "mov   r7, r11\n\t"
         "push  {r4, r5, r6, r7}\n\t"
-        "sub   sp, #84\n\t" /* 36 + 84 bytes pushed: 8-byte aligned */
+        "sub   sp, #100\n\t" /* 36 + 100 bytes pushed: 8-byte aligned */
         "str   r0, [sp, #32]\n\t"
         "str   r1, [sp, #28]\n\t"
-        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow pitch zpitch n W1 */
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow n pitch zpitch W1 */
         "add   r1, sp, #4\n\t"
         "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
         "movs  r1, #140\n\t"
@@ -3027,14 +3119,72 @@ __asm__(".syntax unified\n\t"
         "stm   r0!, {r1, r2, r3, r4, r5}\n"
         ".Lrq_next:\n\t"
         MR_RS_T1_NEXT(".Lrq_row")
-        "add   sp, #84\n\t"
+        "add   sp, #100\n\t"
         "pop   {r4, r5, r6, r7}\n\t"
         "mov   r8, r4\n\t"
         "mov   r9, r5\n\t"
         "mov   r10, r6\n\t"
         "mov   r11, r7\n\t"
-        "pop   {r4, r5, r6, r7, pc}\n\t"
+        "pop   {r4, r5, r6, r7, pc}\n"
+        ".Lrq_long_t:\n\t"
+        "b     .Lrq_long\n"
+        /* a span of one segment (n = hi' - lo < 16): the draw's ce, ze and
+         * byte offset first (#80 .. #88, n at #76), u = n */
         ".Lrq_span:\n\t"
+        "subs  r3, r2, r1\n\t" /* n */
+        "cmp   r3, #15\n\t"
+        "bhi   .Lrq_long_t\n\t"
+        "adds  r2, #1\n\t"
+        "lsls  r2, r2, #1\n\t" /* 2 (hi' + 1) */
+        "lsls  r6, r1, #1\n\t"
+        "subs  r6, r6, r2\n\t" /* the byte offset, < 0 */
+        "ldr   r4, [sp, #4]\n\t"
+        "adds  r4, r4, r2\n\t" /* ce */
+        "ldr   r5, [sp, #8]\n\t"
+        "adds  r5, r5, r2\n\t" /* ze */
+        "add   r7, sp, #76\n\t"
+        "stm   r7!, {r3, r4, r5, r6}\n\t"
+        "adds  r0, #100\n\t"
+        "ldm   r0!, {r1, r2, r3, r4, r5}\n\t" /* zl cl[0..2] ql */
+        "str   r1, [sp, #72]\n\t" /* z */
+        "str   r4, [sp]\n\t"
+        MR_RQ_T1_PERSP("c", "36", "40", "44") /* c */
+        "ldr   r4, [sp, #76]\n\t" /* n */
+        "cmp   r4, #0\n\t"
+        "bne   3f\n\t"
+        "b     .Lrq_1draw\n" /* one pixel: no steps */
+        "3:\n\t"
+        "ldr   r0, [sp, #32]\n\t"
+        "adds  r0, #144\n\t"
+        "ldm   r0!, {r2, r3, r5, r7}\n\t" /* gxc[0..2] gxq */
+        "muls  r2, r4, r2\n\t"
+        "muls  r3, r4, r3\n\t"
+        "muls  r5, r4, r5\n\t"
+        "muls  r7, r4, r7\n\t"
+        "subs  r0, #56\n\t"
+        "ldm   r0, {r0, r1, r4, r6}\n\t" /* cl[0..2] ql */
+        "adds  r2, r2, r0\n\t" /* cq0 */
+        "adds  r3, r3, r1\n\t" /* cq1 */
+        "adds  r5, r5, r4\n\t"
+        "str   r5, [sp]\n\t" /* cq2 */
+        "adds  r5, r7, r6\n\t" /* q */
+        MR_RQ_T1_PERSP("e", "48", "52", "56") /* e */
+        "ldr   r4, [sp, #76]\n\t" /* n */
+        MR_RQ_T1_DIV("s")
+        ".Lrq_1draw:\n\t"
+        "add   r0, sp, #80\n\t"
+        "ldm   r0!, {r4, r5, r6}\n\t" /* ce ze offset */
+        "ldr   r1, [sp, #72]\n\t" /* z */
+        "add   r0, sp, #36\n\t"
+        "ldm   r0!, {r2, r3, r7}\n\t" /* c: r g b */
+        MR_RQ_T1_PIXELS
+        "b     .Lrq_step\n\t"
+        ".balign 4\n"
+        ".Lrq_k:\n\t" /* MR_PT1_RCP_FAST's words */
+        ".word 0x8000, 0x80000000, 0x1000, mr_rcp_tab - 512\n\t"
+        ".ltorg\n"
+        /* a longer span: segments of 16 pixels from x = lo */
+        ".Lrq_long:\n\t"
         "str   r1, [sp, #60]\n\t"
         "str   r2, [sp, #64]\n\t"
         "str   r1, [sp, #68]\n\t" /* x = lo */
@@ -3043,10 +3193,6 @@ __asm__(".syntax unified\n\t"
         "str   r1, [sp, #72]\n\t" /* zs = zl */
         "str   r4, [sp]\n\t"
         "movs  r1, r5\n\t"
-        "cmp   r1, #1\n\t"
-        "bge   2f\n\t"
-        "movs  r1, #1\n"
-        "2:\n\t"
         "add   r0, sp, #36\n\t"
         "bl    mr_persp_rgb_t1\n" /* c */
         ".Lrq_seg:\n\t"
@@ -3073,11 +3219,7 @@ __asm__(".syntax unified\n\t"
         "muls  r7, r6, r7\n\t"
         "subs  r0, #56\n\t" /* &cl[0]: cl[1] at #4, cl[2] #8, ql #12 */
         "ldr   r1, [r0, #12]\n\t"
-        "adds  r1, r1, r7\n\t" /* q */
-        "cmp   r1, #1\n\t"
-        "bge   11f\n\t"
-        "movs  r1, #1\n"
-        "11:\n\t"
+        "adds  r1, r1, r7\n\t" /* q (mr_persp_rgb_t1 takes max(q, 1)) */
         "ldr   r7, [r0, #8]\n\t"
         "adds  r5, r5, r7\n\t"
         "str   r5, [sp]\n\t" /* cq2 */
@@ -3087,20 +3229,7 @@ __asm__(".syntax unified\n\t"
         "adds  r3, r3, r7\n\t" /* cq1 */
         "add   r0, sp, #48\n\t"
         "bl    mr_persp_rgb_t1\n\t" /* e; r4 = n kept */
-        "cmp   r4, #16\n\t"
-        "bne   9f\n\t"
-        MR_RQ_T1_STEP16("48", "36", "", "r9")
-        MR_RQ_T1_STEP16("52", "40", "lsls  r0, r0, #8\n\t", "r10")
-        MR_RQ_T1_STEP16("56", "44", "", "r11")
-        "b     10f\n"
-        "9:\n\t"
-        "ldr   r5, =.Lrq_rcp - 4\n\t"
-        "lsls  r0, r4, #2\n\t"
-        "ldr   r5, [r5, r0]\n\t" /* M */
-        MR_RQ_T1_STEP("0", "48", "36", "", "r9")
-        MR_RQ_T1_STEP("1", "52", "40", "lsls  r0, r0, #8\n\t", "r10")
-        MR_RQ_T1_STEP("2", "56", "44", "", "r11")
-        "10:\n\t"
+        MR_RQ_T1_DIV("")
         "ldr   r1, [sp, #68]\n\t"
         "ldr   r2, [sp, #64]\n"
         ".Lrq_draw:\n\t" /* r1 = x, r2 = hi' */
@@ -3121,30 +3250,7 @@ __asm__(".syntax unified\n\t"
         "ldr   r1, [sp, #72]\n\t" /* z */
         "add   r0, sp, #36\n\t"
         "ldm   r0!, {r2, r3, r7}\n\t" /* c: r g b */
-        "mov   ip, r7\n\t"
-        "lsls  r3, r3, #8\n"
-        "6:\n\t"
-        "ldrh  r7, [r5, r6]\n\t"
-        "lsrs  r0, r1, #14\n\t"
-        "cmp   r0, r7\n\t"
-        "bhs   7f\n\t"
-        "strh  r0, [r5, r6]\n\t"
-        "lsrs  r0, r2, #19\n\t"
-        "lsls  r0, r0, #11\n\t"
-        "lsrs  r7, r3, #26\n\t"
-        "lsls  r7, r7, #5\n\t"
-        "orrs  r0, r0, r7\n\t"
-        "mov   r7, ip\n\t"
-        "lsrs  r7, r7, #19\n\t"
-        "orrs  r0, r0, r7\n\t"
-        "strh  r0, [r4, r6]\n"
-        "7:\n\t"
-        "add   r1, r8\n\t"
-        "add   r2, r9\n\t"
-        "add   r3, r10\n\t"
-        "add   ip, r11\n\t"
-        "adds  r6, r6, #2\n\t"
-        "bne   6b\n\t"
+        MR_RQ_T1_PIXELS
         /* the last segment: x + 15 >= hi' */
         "ldr   r1, [sp, #68]\n\t"
         "adds  r1, #15\n\t"
@@ -3165,12 +3271,13 @@ __asm__(".syntax unified\n\t"
         "subs  r0, #24\n\t"
         "stm   r0!, {r1, r2, r3}\n\t" /* c = e */
         "b     .Lrq_seg\n\t"
+
         ".ltorg\n\t"
         ".balign 4\n"
-        /* M = ceil(2^20 / n), n = 1 .. 15 */
+        /* n = 1 .. 16: k for n = 2^k, else M = ceil(2^20 / n) */
         ".Lrq_rcp:\n\t"
-        ".word 1048576, 524288, 349526, 262144, 209716, 174763, 149797, 131072\n\t"
-        ".word 116509, 104858, 95326, 87382, 80660, 74899, 69906\n\t"
+        ".word 0, 1, 349526, 2, 209716, 174763, 149797, 3\n\t"
+        ".word 116509, 104858, 95326, 87382, 80660, 74899, 69906, 4\n\t"
         ".size mr_rows_zsq565_t1, . - mr_rows_zsq565_t1\n\t"
         ".popsection\n\t"
 #ifndef __ARM_ASM_SYNTAX_UNIFIED__
@@ -3179,7 +3286,11 @@ __asm__(".syntax unified\n\t"
         );
 #undef MR_RQ_T1_UDIV
 #undef MR_RQ_T1_STEP
-#undef MR_RQ_T1_STEP16
+#undef MR_RQ_T1_STEP2K
+#undef MR_RQ_T1_DIV
+#undef MR_RQ_T1_PIXELS
+#undef MR_RQ_T1_PCH
+#undef MR_RQ_T1_PERSP
 #endif
 #undef MR_RS_T1_EDGES
 #undef MR_RS_T1_CARRY
@@ -3707,7 +3818,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     if (fmt == MR_FMT_RGB565 && ztest && (!persp || MR_ROWS_ZSQ_T1)) {
         /* one call per run of rows ys .. ye - 1 without a switch (ye: the
          * next switch row, or row1 + 1 when none is left in the visit) */
-        mr_rows_t1 rp = {crow, zrow, pitch, zpitch * (uint32_t)sizeof(mr_z16_t), 0, W1};
+        mr_rows_t1 rp = {crow, zrow, 0, pitch, zpitch * (uint32_t)sizeof(mr_z16_t), W1};
         for (int ys = row0; ys <= row1;) {
             if (ys == nsw) {
                 tri_switch(t, ys);

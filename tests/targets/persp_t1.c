@@ -8,7 +8,9 @@
  * random low bits, every q < 2^20, 2^20 random q; per q three cq from
  * rotating classes (random int32, random |cq| < q, |cq| near q, small
  * |cq| around the 2^15 rounding edge, the edges 0, +-1, +-(q - 1), +-q,
- * INT32_MIN, INT32_MAX). Run by make t1-persp-check (prints the counts;
+ * INT32_MIN, INT32_MAX, |cq| at the fast paths' bound T - 1, T, T + 1 for
+ * T = q - floor(q / 2^9)), 2^20 more random q in [2^28, 2^30) (the fast
+ * paths' shifts s = 2 and s = 1), q <= 0 (taken as 1). Run by make t1-persp-check (prints the counts;
  * exit status 0 = no difference).
  */
 #include "mr_internal.h"
@@ -35,7 +37,7 @@ static uint32_t pick(uint32_t cls, int32_t q)
     uint32_t r = rnd(), uq = (uint32_t)q;
     uint32_t sg = r & 1u;
     uint32_t m;
-    switch (cls % 6u) {
+    switch (cls % 7u) {
     case 0: return rnd();
     case 1: m = rnd() % uq; break;
     case 2: m = uq - 1u - (rnd() % (uq / 256u + 1u)); break; /* near q */
@@ -47,6 +49,7 @@ static uint32_t pick(uint32_t cls, int32_t q)
         m = k == 4 ? uq - 1u : k == 5 ? uq : uq + 1u;
         break;
     }
+    case 5: m = uq - (uq >> 9) - 1u + rnd() % 3u; break; /* T - 1, T, T + 1 */
     default: m = rnd() % (uq < 0x7FFFFF00u ? uq + 256u : uq); break;
     }
     return sg ? 0u - m : m;
@@ -93,6 +96,20 @@ int main(void)
     for (uint32_t i = 0; i < (1u << 20); i++) {
         int32_t q = (int32_t)(rnd() >> (1u + rnd() % 31u));
         one(q < 1 ? 1 : q);
+    }
+    /* the fast paths' q: [2^29, 2^30) (s = 1) and [2^28, 2^29) (s = 2) */
+    for (uint32_t i = 0; i < (1u << 20); i++)
+        one((int32_t)(((rnd() >> 4) | 0x10000000u) << (i & 1u)));
+    /* q < 1: mr_persp_rgb_t1 takes max(q, 1) */
+    for (uint32_t i = 0; i < 4096u; i++) {
+        int32_t q = i < 2048u ? -(int32_t)i : (int32_t)(rnd() | 0x80000000u);
+        uint32_t a = pick(cls, 1), b = pick(cls + 1u, 1), c = pick(cls + 2u, 1);
+        cls++;
+        int32_t o[3];
+        mr_persp_rgb_t1(o, q, a, b, c);
+        calls++;
+        if (o[0] != ref((int32_t)a, 1) || o[1] != ref((int32_t)b, 1) || o[2] != ref((int32_t)c, 1))
+            fails++;
     }
     char buf[64], *p = buf;
     p = put_u(p, calls);
