@@ -23,7 +23,7 @@ endif
 # The core: C99, freestanding, no float, warnings are errors.
 CORE_WARN := -std=c99 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes \
 	-Wmissing-prototypes -Wpointer-arith -Wundef -Wdouble-promotion \
-	-Wcast-qual -Wvla -Wwrite-strings
+	-Wcast-qual -Wvla -Wwrite-strings -pedantic
 CORE_OPT ?= -O2
 CORE_CFLAGS := $(CORE_WARN) $(CORE_OPT) -ffreestanding -fno-common \
 	-ffunction-sections -fdata-sections -Icore $(TARGET_CFLAGS) $(MR_DEFS)

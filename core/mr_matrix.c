@@ -132,6 +132,10 @@ static int mr_normalize3_q30(const int64_t v[3], int32_t out[3])
 
 /* m = m * R for a 3x3 rotation/basis R[row][col] in Q30 (fourth row and
  * column of R are those of the identity). */
+/* R as the const basis the two functions below take (C99 converts
+ * int32_t (*)[3] to const int32_t (*)[3] only by a cast) */
+#define MR_CONST_BASIS(R) ((const int32_t(*)[3])(R))
+
 static void mr_mul_basis_q30(mr_mat4 *m, const int32_t R[3][3])
 {
     int row, col, k;
@@ -801,10 +805,10 @@ void mr_rotate(mr_ctx *ctx, mr_q16_t deg, mr_q16_t x, mr_q16_t y, mr_q16_t z)
 #undef MR_M30
     p = mr_cur_proj(ctx);
     if (p) {
-        mr_proj_basis(ctx, p, R, 0, 0);
+        mr_proj_basis(ctx, p, MR_CONST_BASIS(R), 0, 0);
         return;
     }
-    mr_mul_basis_q30(mr_cur_mv(ctx), R);
+    mr_mul_basis_q30(mr_cur_mv(ctx), MR_CONST_BASIS(R));
     mr_changed(ctx);
 }
 
@@ -956,7 +960,7 @@ void mr_look_at(mr_ctx *ctx, mr_q16_t ex, mr_q16_t ey, mr_q16_t ez,
             for (k = 0; k < 3; k++)
                 tv[i] -= (int64_t)R[i][k] * e[k];
         }
-        mr_proj_basis(ctx, p, R, tv, 46);
+        mr_proj_basis(ctx, p, MR_CONST_BASIS(R), tv, 46);
         return;
     }
     cur = mr_cur_mv(ctx);
@@ -978,7 +982,7 @@ void mr_look_at(mr_ctx *ctx, mr_q16_t ex, mr_q16_t ey, mr_q16_t ez,
             v[i] = mr_sat32(hi + ((lo + (1 << 29)) >> 30));
         }
         v[3] = MR_Q16_ONE;
-        mr_mul_basis_q30(cur, R);
+        mr_mul_basis_q30(cur, MR_CONST_BASIS(R));
         for (row = 0; row < 4; row++)
             cur->m[12 + row] = mr_dot_q16(&orig.m[row], 4, v, 1, 4);
     }
