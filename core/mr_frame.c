@@ -821,13 +821,13 @@ static __attribute__((noinline)) void carry_tri(carry *c, const mr_rband *rb, ui
 {
     /* old entries of triangles before id were not visited (not met:
      * each continues into this band): dropped */
-    while (c->cur_id < id) {
-        c->used &= ~(1u << c->cur);
+    while (c->cur_id < id) { /* cur < 32 (END has cur_id 2^32 - 1) */
+        c->used &= ~(1u << (c->cur & 31u));
         carry_next(c, *c->cur_p >> 16);
     }
     uint32_t j, *e;
     if (c->cur_id == id) {
-        j = c->cur;
+        j = c->cur & 31u; /* cur < 32: ids are below 2^16 */
         e = c->cur_p;
         carry_next(c, *e >> 16);
         if (!mr_raster_tri_carry(rb, e, bv, p)) {

@@ -1007,7 +1007,8 @@ static inline int32_t mr_clip_row1(int32_t m, int32_t o, uint32_t kl, uint32_t k
     rl = (lo >> t) | (hi << nt);
     rh = (int32_t)hi >> t;
 #endif
-    return rh == ((int32_t)rl >> 31) ? (int32_t)rl : rh < 0 ? INT32_MIN : INT32_MAX;
+    /* -(rl >> 31): rl's sign as 0 or -1 (no signed shift) */
+    return rh == -(int32_t)(rl >> 31) ? (int32_t)rl : rh < 0 ? INT32_MIN : INT32_MAX;
 }
 /* Reset stacks to identity (called by mr_init). */
 void mr_matrix_init(mr_state *st);

@@ -3644,7 +3644,10 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
             }
             const int32_t lo = t->L[0].q;
             int32_t hi = t->H[0].q;
-            const uint32_t z = t->zl, q0 = t->ql, c0s = t->cl[0], c1s = t->cl[1], c2s = t->cl[2];
+            /* MR_ROW_DRAW(1) reads q (and, on its short-span path, the
+             * colours) from t itself after its dispatch: q0 only names
+             * the rl = 0 arm's value */
+            const uint32_t z = t->zl, q0 = 0, c0s = t->cl[0], c1s = t->cl[1], c2s = t->cl[2];
             MR_ROW_DRAW(1);
             if (y == row1) {
                 if (row1 < t->row1)
@@ -3655,7 +3658,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
              * values read above across the pixel loop (written out, not
              * shared with tri_step_one: one helper for both changed
              * tri_step_one's stores, +8 K on 1-row bands) */
-            tri_st *tp = t = tri_opaque(t);
+            tri_st *tp = tri_opaque(t);
             {
                 int32_t q = tp->L[0].q + tp->L[0].sq, r = tp->L[0].r - tp->L[0].sr;
                 uint32_t zn = tp->zl + tp->stz, qn = tp->ql + tp->stq;
