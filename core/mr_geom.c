@@ -155,6 +155,51 @@ static inline uint32_t udiv_q32(const mr_divisor *v, uint32_t d, uint64_t n)
 }
 #endif
 
+#if MR_SOFT_DIV && MR_MUL32_ONLY
+/* mr_divisor_of(w) for 1 <= w < 2^30 (s >= 1): its five shift steps (the
+ * first test, d >> 30 == 0, holds), in Thumb-1 with d and s in registers
+ * (GCC kept s in a stack slot: 9 instructions a step) */
+static inline __attribute__((always_inline)) mr_divisor proj_divisor(uint32_t d)
+{
+#if defined(MR_SMUL64_T1) && MR_SMUL64_T1
+    uint32_t s, t;
+    __asm__(MR_SMUL64_UNIFIED
+            "movs  %[s], #0\n\t"
+            "lsrs  %[t], %[d], #15\n\t"
+            "bne   1f\n\t"
+            "lsls  %[d], %[d], #16\n\t"
+            "movs  %[s], #16\n"
+            "1:\n\t"
+            "lsrs  %[t], %[d], #23\n\t"
+            "bne   2f\n\t"
+            "lsls  %[d], %[d], #8\n\t"
+            "adds  %[s], %[s], #8\n"
+            "2:\n\t"
+            "lsrs  %[t], %[d], #27\n\t"
+            "bne   3f\n\t"
+            "lsls  %[d], %[d], #4\n\t"
+            "adds  %[s], %[s], #4\n"
+            "3:\n\t"
+            "lsrs  %[t], %[d], #29\n\t"
+            "bne   4f\n\t"
+            "lsls  %[d], %[d], #2\n\t"
+            "adds  %[s], %[s], #2\n"
+            "4:\n\t"
+            "lsrs  %[t], %[d], #30\n\t"
+            "bne   5f\n\t"
+            "lsls  %[d], %[d], #1\n\t"
+            "adds  %[s], %[s], #1\n"
+            "5:" MR_SMUL64_DIVIDED
+            : [d] "+l"(d), [s] "=&l"(s), [t] "=&l"(t)
+            :
+            : "cc");
+    return mr_divisor_norm(d, s);
+#else
+    return mr_divisor_of(d);
+#endif
+}
+#endif
+
 /* project() of an inside point (outcode 0; w: clip[3], or 1 where that
  * is 0, as project() takes it; W8, H8: the viewport * 8, xmax, ymax: its
  * clamps): 0 <= c + w <= 2w and 0 <= w - y <= 2w bound x_q4 to [0, 2 W8]
@@ -175,8 +220,8 @@ static inline __attribute__((always_inline)) void project_in(const mr_q16_t clip
      * 2^(s-1) <= dn < 2^31 and N = Uz 2^16 + t, t = dn/2 - Uz in
      * [-2^30, 2^30] (mr_proj_numz, dn even as s >= 1): udiv_n20 takes
      * the same N >> 20 and N mod 2^32 as udiv_q20, so the same quotients. */
-    const mr_divisor dv = mr_divisor_prep(w);
-    if (dv.s != 0) {
+    if (w < 0x40000000) { /* s >= 1 (w >= 1) */
+        const mr_divisor dv = proj_divisor((uint32_t)w);
         const mr_divisor dv2 = {dv.dn, dv.R, dv.s - 1u}; /* mr_divisor_x2 */
         uint32_t uw = (uint32_t)w, s = dv.s, hs = (uw >> 1) << s;
         uint32_t nx, ny;
@@ -1094,6 +1139,14 @@ static void arr_writeback(arr_src *s)
     }
 }
 
+/* the one-term clip rows by mr_clip_row1_t1 (Thumb-1), in their own
+ * copy of cache_miss_w1 (draw_prep.miss) */
+#if MR_MUL32_ONLY && defined(MR_SMUL64_T1) && MR_SMUL64_T1
+#define MR_ROW1_T1 1
+#else
+#define MR_ROW1_T1 0
+#endif
+
 #if MR_MUL32_ONLY
 /* One term m obj[j] >> s of a prepared clip row (draw_prep), ns = 32 - s. */
 typedef struct clip_term {
@@ -1104,11 +1157,7 @@ typedef struct clip_term {
 /* A row of one term as one shift (draw_prep.one_term): clip =
  * mr_clip_row1(m, obj[j], kl, kh, t, nt), K = k 2^s = kh 2^32 + kl, t =
  * s + f, nt = 32 - t. */
-typedef struct clip_row1 {
-    int32_t m;
-    uint32_t kl, kh;
-    uint8_t j, t, nt;
-} clip_row1;
+typedef mr_clip_row1_t clip_row1;
 #endif
 
 /* What an indexed MR_TRIANGLES draw call reads per vertex and per
@@ -1145,6 +1194,11 @@ typedef struct draw_prep {
     uint8_t one_term;         /* halves_ok with one term per row (tn = 1, 2, 3,
                                  4), each of them a clip_row1 in row1 */
     clip_row1 row1[4];
+#if MR_ROW1_T1
+    /* cache_miss_w1_1t when one_term, else cache_miss_w1 */
+    void (*miss)(mr_ctx *ctx, const struct draw_prep *dp, mr_vcache_entry *e,
+                 uint16_t index);
+#endif
     uint8_t nmat_zeros;       /* ctx->nmat has an element 0 (xform3_skip0) */
     uint8_t nmat_ident;       /* ctx->nmat is the identity */
 #endif
@@ -1153,6 +1207,13 @@ typedef struct draw_prep {
     int64_t light_base[2][3]; /* mr_light_dir_base(), when light_dir (face 1
                                  with two-sided lighting only) */
 } draw_prep;
+
+#if MR_ROW1_T1
+static void cache_miss_w1(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e,
+                          uint16_t index);
+static void cache_miss_w1_1t(mr_ctx *ctx, const draw_prep *dp, mr_vcache_entry *e,
+                             uint16_t index);
+#endif
 
 static unsigned keep_code(const mr_ctx *ctx, int64_t area)
 {
@@ -1238,6 +1299,9 @@ static MR_MAYBE_UNUSED void draw_prep_init(const mr_ctx *ctx, draw_prep *dp)
         dp->row1[r].t = (uint8_t)t;
         dp->row1[r].nt = (uint8_t)(32u - t);
     }
+#if MR_ROW1_T1
+    dp->miss = dp->one_term ? cache_miss_w1_1t : cache_miss_w1;
+#endif
     dp->nmat_zeros = 0;
     dp->nmat_ident = 1;
     for (int i = 0; i < 9; i++) {
@@ -1295,8 +1359,15 @@ static __attribute__((noinline)) void clip_w1_halves(const draw_prep *dp, const 
 {
     if (dp->one_term) {
         const clip_row1 *rp = dp->row1;
+#if MR_ROW1_T1
+        clip[0] = mr_clip_row1_t1(&rp[0], obj);
+        clip[1] = mr_clip_row1_t1(&rp[1], obj);
+        clip[2] = mr_clip_row1_t1(&rp[2], obj);
+        clip[3] = mr_clip_row1_t1(&rp[3], obj);
+#else
         for (int r = 0; r < 4; r++, rp++)
             clip[r] = mr_clip_row1(rp->m, obj[rp->j], rp->kl, rp->kh, rp->t, rp->nt);
+#endif
         return;
     }
     const clip_term *tp = dp->t;
@@ -1322,12 +1393,25 @@ static __attribute__((noinline)) void clip_w1_halves(const draw_prep *dp, const 
 
 /* cache_miss for 3-component vertices through the prepared matrix: the
  * same clip coordinates, outcode and projection. */
-static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep *dp,
-                                                   mr_vcache_entry *e, uint16_t index)
+static inline __attribute__((always_inline)) void cache_miss_w1_in(mr_ctx *ctx,
+                                                                   const draw_prep *dp,
+                                                                   mr_vcache_entry *e,
+                                                                   uint16_t index, int one)
 {
     /* e: the slot of index */
     mr_q16_t clip[4];
+    (void)one;
 #if MR_MUL32_ONLY
+#if MR_ROW1_T1
+    if (one) {
+        /* clip_w1_halves' one-term rows, here: no call */
+        const mr_q16_t *obj = dp->vptr + (uint32_t)index * dp->vstride;
+        clip[0] = mr_clip_row1_t1(&dp->row1[0], obj);
+        clip[1] = mr_clip_row1_t1(&dp->row1[1], obj);
+        clip[2] = mr_clip_row1_t1(&dp->row1[2], obj);
+        clip[3] = mr_clip_row1_t1(&dp->row1[3], obj);
+    } else
+#endif
     if (dp->halves_ok)
         clip_w1_halves(dp, dp->vptr + (uint32_t)index * dp->vstride, clip);
     else
@@ -1362,6 +1446,26 @@ static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep
     }
     project_in(clip, w, dp->W8, dp->H8, dp->xmax, dp->ymax, &e->p);
 }
+
+static __attribute__((noinline)) void cache_miss_w1(mr_ctx *ctx, const draw_prep *dp,
+                                                   mr_vcache_entry *e, uint16_t index)
+{
+    cache_miss_w1_in(ctx, dp, e, index, 0);
+}
+
+#if MR_ROW1_T1
+/* cache_miss_w1 with dp->one_term: the rows inline in their own copy (in
+ * the shared one its registers and frame cost the other draws more than
+ * the call) */
+static __attribute__((noinline)) void cache_miss_w1_1t(mr_ctx *ctx, const draw_prep *dp,
+                                                      mr_vcache_entry *e, uint16_t index)
+{
+    cache_miss_w1_in(ctx, dp, e, index, 1);
+}
+#define CACHE_MISS_W1(ctx, dp, e, x) (dp)->miss(ctx, dp, e, x)
+#else
+#define CACHE_MISS_W1 cache_miss_w1
+#endif
 
 static __attribute__((noinline)) uint16_t bin_entry(mr_ctx *ctx, const draw_prep *dp,
                                                     mr_vcache_entry *e, unsigned index,
@@ -1545,11 +1649,11 @@ MR_HOT void tri_at(mr_ctx *ctx, const draw_prep *dp, arr_src *s, const uint16_t 
         }
         /* in place: cache_miss_w1 fills the slot it is given */
         if (!h0)
-            cache_miss_w1(ctx, dp, e0, (uint16_t)x0);
+            CACHE_MISS_W1(ctx, dp, e0, (uint16_t)x0);
         if (!h1)
-            cache_miss_w1(ctx, dp, e1, (uint16_t)x1);
+            CACHE_MISS_W1(ctx, dp, e1, (uint16_t)x1);
         if (!h2)
-            cache_miss_w1(ctx, dp, e2, (uint16_t)x2);
+            CACHE_MISS_W1(ctx, dp, e2, (uint16_t)x2);
     }
     if (tri_fast(ctx, dp, e0, e1, e2, x0, x1, x2) != 0) {
         ctx->stats.prims_in--; /* tri() counts it */

@@ -1010,6 +1010,81 @@ static inline int32_t mr_clip_row1(int32_t m, int32_t o, uint32_t kl, uint32_t k
     /* -(rl >> 31): rl's sign as 0 or -1 (no signed shift) */
     return rh == -(int32_t)(rl >> 31) ? (int32_t)rl : rh < 0 ? INT32_MIN : INT32_MAX;
 }
+/* The arguments of mr_clip_row1 but o = obj[j] (mr_geom.c's one-term
+ * rows; the offsets are mr_clip_row1_t1's) */
+typedef struct mr_clip_row1_t {
+    int32_t m;        /* offset 0 */
+    uint32_t kl, kh;  /* 4, 8 */
+    uint8_t j, t, nt; /* 12, 13, 14 */
+} mr_clip_row1_t;
+#if defined(MR_SMUL64_T1) && MR_SMUL64_T1
+/* mr_clip_row1(r->m, obj[r->j], r->kl, r->kh, r->t, r->nt) in one block of
+ * Thumb-1 on 5 scratch registers (GCC moved mr_smul64's 7 through high
+ * registers and the stack, ~14 instructions a row; mr_geom.c's
+ * clip_w1_halves). The product as mr_smul64's C steps: a = ah 2^16 + al,
+ * o = bh 2^16 + bl, ll = al bl, mid = ah bl + (ll >> 16), mid2 = al bh +
+ * (mid mod 2^16), hi = ah bh + (mid >> 16) + (mid2 >> 16) (each in int32
+ * by mr_smul64's bounds), and the low word, instead of a third multiply,
+ * lo = (ll mod 2^16) + mid2 2^16 mod 2^32: a o = ll + (ah bl + al bh) 2^16
+ * = (ll mod 2^16) + (mid + al bh) 2^16 = (ll mod 2^16) + (mid2 + (mid -
+ * mid mod 2^16)) 2^16, and the last term is 0 mod 2^32. Then
+ * mr_clip_row1's sum and shifts; its saturation rh < 0 ? INT32_MIN :
+ * INT32_MAX as (2^31 - 1) - (rh >> 31) mod 2^32. (make t1-clip-check: against
+ * mr_clip_row1 on the Cortex-M0.) */
+static inline int32_t mr_clip_row1_t1(const mr_clip_row1_t *r, const int32_t *obj)
+{
+    uint32_t a, b, al, bl, t;
+    __asm__(MR_SMUL64_UNIFIED
+            "ldrb  %[b], [%[r], #12]\n\t"
+            "lsls  %[b], %[b], #2\n\t"
+            "ldr   %[b], [%[o], %[b]]\n\t"
+            "ldr   %[a], [%[r], #0]\n\t"
+            "uxth  %[al], %[a]\n\t"
+            "asrs  %[a], %[a], #16\n\t"
+            "uxth  %[bl], %[b]\n\t"
+            "asrs  %[b], %[b], #16\n\t"
+            "movs  %[t], %[al]\n\t"
+            "muls  %[t], %[bl], %[t]\n\t"   /* ll */
+            "muls  %[al], %[b], %[al]\n\t"  /* al bh */
+            "muls  %[bl], %[a], %[bl]\n\t"  /* ah bl */
+            "muls  %[a], %[b], %[a]\n\t"    /* ah bh */
+            "lsrs  %[b], %[t], #16\n\t"
+            "adds  %[bl], %[bl], %[b]\n\t"  /* mid */
+            "uxth  %[b], %[bl]\n\t"
+            "adds  %[al], %[al], %[b]\n\t"  /* mid2 */
+            "asrs  %[bl], %[bl], #16\n\t"
+            "adds  %[a], %[a], %[bl]\n\t"
+            "asrs  %[b], %[al], #16\n\t"
+            "adds  %[a], %[a], %[b]\n\t"    /* hi */
+            "uxth  %[t], %[t]\n\t"
+            "lsls  %[al], %[al], #16\n\t"
+            "orrs  %[al], %[al], %[t]\n\t"  /* lo */
+            "ldr   %[b], [%[r], #4]\n\t"
+            "ldr   %[bl], [%[r], #8]\n\t"
+            "adds  %[al], %[al], %[b]\n\t"
+            "adcs  %[a], %[a], %[bl]\n\t"   /* + K */
+            "ldrb  %[b], [%[r], #13]\n\t"
+            "movs  %[bl], %[a]\n\t"
+            "asrs  %[bl], %[bl], %[b]\n\t"  /* rh */
+            "lsrs  %[al], %[al], %[b]\n\t"
+            "ldrb  %[b], [%[r], #14]\n\t"
+            "lsls  %[a], %[a], %[b]\n\t"
+            "orrs  %[a], %[a], %[al]\n\t"   /* rl */
+            "asrs  %[b], %[a], #31\n\t"
+            "cmp   %[b], %[bl]\n\t"
+            "beq   1f\n\t"
+            "asrs  %[bl], %[bl], #31\n\t"
+            "movs  %[a], #1\n\t"
+            "lsls  %[a], %[a], #31\n\t"
+            "subs  %[a], %[a], #1\n\t"
+            "subs  %[a], %[a], %[bl]\n"
+            "1:" MR_SMUL64_DIVIDED
+            : [a] "=&l"(a), [b] "=&l"(b), [al] "=&l"(al), [bl] "=&l"(bl), [t] "=&l"(t)
+            : [r] "l"(r), [o] "l"(obj)
+            : "cc", "memory");
+    return (int32_t)a;
+}
+#endif
 /* Reset stacks to identity (called by mr_init). */
 void mr_matrix_init(mr_state *st);
 #define MR_DIRTY_MVP 1u

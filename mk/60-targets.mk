@@ -314,6 +314,15 @@ t1-setup-check: $(call xlib,m0)
 		$(call xlib,m0) $(m0_LIBS) -o $(XLIB_DIR)/m0/setup_t1.elf
 	$(Q)$(m0_RUN) $(XLIB_DIR)/m0/setup_t1.elf
 
+# make t1-clip-check: mr_clip_row1_t1 (a one-term clip row in Thumb-1,
+# core/mr_internal.h) against the 64-bit value on the Cortex-M0, 600,000
+# calls (tests/targets/clip_t1.c; a few seconds)
+.PHONY: t1-clip-check
+t1-clip-check: $(call xlib,m0)
+	$(Q)$(m0_XC)gcc $(TT_CFLAGS) $(m0_HARCH) tests/targets/clip_t1.c $(m0_RT) $(m0_LD) \
+		$(call xlib,m0) $(m0_LIBS) -o $(XLIB_DIR)/m0/clip_t1.elf
+	$(Q)$(m0_RUN) $(XLIB_DIR)/m0/clip_t1.elf
+
 # ---------------- size ----------------
 $(XLIB_DIR)/%/sizes.o: tests/targets/tt_sizes.c $(wildcard core/*.h) port/mr_port.h
 	@mkdir -p $(@D)

@@ -266,6 +266,56 @@ static void t_proj_num(void)
     MR_CHECK(bad == 0);
 }
 
+/* mr_clip_row1_t1's steps (core/mr_internal.h, Thumb-1 only) as 32-bit C:
+ * the product's halves without the third multiply (lo from ll and mid2),
+ * the sum with K, the shifts and the saturation (2^31 - 1) - (rh >> 31) */
+static int32_t clip_row1_t1_model(int32_t m, int32_t o, uint32_t kl, uint32_t kh, unsigned t)
+{
+    uint32_t al = (uint32_t)m & 0xFFFFu, bl = (uint32_t)o & 0xFFFFu;
+    uint32_t ah = (uint32_t)(m >> 16), bh = (uint32_t)(o >> 16);
+    uint32_t ll = al * bl, c1 = al * bh, c2 = ah * bl, hh = ah * bh;
+    uint32_t mid = c2 + (ll >> 16);
+    uint32_t mid2 = c1 + (mid & 0xFFFFu);
+    uint32_t hi = hh + (uint32_t)((int32_t)mid >> 16) + (uint32_t)((int32_t)mid2 >> 16);
+    uint32_t lo = (ll & 0xFFFFu) | (mid2 << 16);
+    uint32_t s = lo + kl;
+    hi += kh + (s < lo);
+    int32_t rh = (int32_t)hi >> t;
+    uint32_t rl = (s >> t) | (hi << (32u - t));
+    if ((int32_t)rl >> 31 == rh)
+        return (int32_t)rl;
+    return (int32_t)(0x7FFFFFFFu - (uint32_t)(rh >> 31));
+}
+
+/* that model against sat32((m o + K) >> t) in int64 over mr_clip_row1's
+ * range (1 <= t <= 31, |K| < 2^62), the extremes of m and o included */
+static void t_clip_row1_t1(void)
+{
+    static const int32_t ext[] = {0, 1, -1, INT32_MAX, INT32_MIN, 65536, -65536, 32767, -32768};
+    unsigned bad = 0;
+    for (unsigned i = 0; i < 4000000u; i++) {
+        unsigned t = 1u + rnd32() % 31u;
+        int32_t m = (int32_t)rnd32(), o = (int32_t)rnd32();
+        if ((i & 7u) == 0)
+            m = ext[rnd32() % 9u];
+        if ((i & 7u) == 1)
+            o = ext[rnd32() % 9u];
+        if ((i & 7u) == 2)
+            m >>= rnd32() % 31u;
+        if ((i & 7u) == 3)
+            o >>= rnd32() % 31u;
+        uint64_t k = rnd64() >> (2u + ((i & 15u) ? rnd32() % 62u : 0u));
+        if ((i & 31u) == 5)
+            k = ((uint64_t)1 << 62) - 1u - (rnd32() & 3u);
+        int64_t K = (rnd32() & 1u) ? -(int64_t)k : (int64_t)k;
+        int64_t v = ((int64_t)m * o + K) >> t;
+        int32_t want = v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int32_t)v;
+        bad += clip_row1_t1_model(m, o, (uint32_t)(uint64_t)K, (uint32_t)((uint64_t)K >> 32), t) !=
+               want;
+    }
+    MR_CHECK(bad == 0);
+}
+
 /* mr_clip_row1 against the row of mr_matrix_clip_w1 it replaces,
  * sat32((floor(m o / 2^s) + k) >> f) in int64, over its whole range
  * (1 <= s, s + f <= 31, |k| < 2^(62 - s)), the extremes of m, o and k
@@ -388,6 +438,7 @@ int main(void)
     MR_RUN(t_div32_q20);
     MR_RUN(t_proj_num);
     MR_RUN(t_clip_row1);
+    MR_RUN(t_clip_row1_t1);
     MR_RUN(t_isqrt_soft);
     MR_RUN(t_rsqrt_quot);
     return mr_test_end("test_softdiv");
