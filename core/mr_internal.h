@@ -382,6 +382,9 @@ static inline mr_divisor mr_divisor_of20(uint32_t d)
  * of each with q prepared once by mr_divisor_of; Thumb-1 assembly
  * (mr_softdiv.c) with the divisor in registers for the three channels. */
 void mr_persp_rgb_t1(int32_t c[3], int32_t q, uint32_t cq0, uint32_t cq1, uint32_t cq2);
+/* the same for q outside [2^29, 2^30) (an entry that skips that range's
+ * test; mr_rows_zsq565_t1 calls it when its own test failed) */
+void mr_persp_rgbn_t1(int32_t c[3], int32_t q, uint32_t cq0, uint32_t cq1, uint32_t cq2);
 /* Its fast channel's pieces, also inlined by mr_raster.c's
  * mr_rows_zsq565_t1 (the proofs at mr_persp_rgb_t1, mr_softdiv.c):
  * MR_PT1_RCP_FAST(k): R (r6) of dn (r4) with 2^15 in r1 and 4096 in r5,

@@ -2591,6 +2591,17 @@ typedef char mr_row_t1_layout[(offsetof(tri_st, L) == 20 && offsetof(tri_st, H) 
     "ldm   r0!, {r5, r6}\n\t"                                                  \
     "adds  r3, r3, r5\n\t"                                                     \
     "adds  r4, r4, r6\n\t"
+/* MR_RS_T1_ZC_ST with r7 too (the rows functions): ql read and dropped,
+ * r0 left at t + 136 as there */
+#define MR_RS_T1_ZC_ST7                                                        \
+    "adds  r0, #72\n\t"                                                        \
+    "ldm   r0!, {r1, r2, r3, r4, r5}\n\t"                                      \
+    "ldm   r0!, {r5, r6, r7}\n\t"                                              \
+    "adds  r1, r1, r5\n\t"                                                     \
+    "adds  r2, r2, r6\n\t"                                                     \
+    "adds  r3, r3, r7\n\t"                                                     \
+    "ldm   r0!, {r5}\n\t"                                                      \
+    "adds  r4, r4, r5\n\t"
 /* one function: name, pushed registers, the code */
 #define MR_RS_T1_FN(name, regs, code)                                          \
     ".pushsection .text." name ",\"ax\",%progbits\n\t"                         \
@@ -2656,14 +2667,15 @@ __asm__(".syntax unified\n\t"
         ".syntax divided\n\t"
 #endif
         );
-/* mr_rows_zs565_t1's rows: the colour and depth row of the first (left
- * at the row after the last), the row count (>= 1), their pitches in
- * bytes and the last pixel of a row (the count before the pitches: one
- * ldm and one stm step the rows and count down, MR_RS_T1_NEXT) */
+/* mr_rows_zs565_t1's rows: the row count (>= 1), the colour and depth
+ * row of the first (left at the row after the last), their pitches in
+ * bytes and the last pixel of a row (the frames copy them after t: one
+ * ldm takes t and the rows, one stm steps the rows and counts down,
+ * MR_RS_T1_NEXT_T) */
 typedef struct mr_rows_t1 {
+    int32_t n;
     uint8_t *crow;
     mr_z16_t *zrow;
-    int32_t n;
     uint32_t pitch, zpitch;
     int32_t W1;
 } mr_rows_t1;
@@ -2674,36 +2686,42 @@ typedef struct mr_rows_t1 {
  * mr_row_step_zc_t1's code and crow, zrow by their pitches; rp->crow and
  * rp->zrow left at the row after the last.
  * AAPCS: r0 = t, r1 = rp; r4-r11 saved (pushed, r8-r11 through r4-r7),
- * a 32-byte frame: [sp] t, [sp, #4] crow, #8 zrow, #12 rows left, #16
- * pitch, #20 zpitch (bytes), #24 W1 (rp's fields in that order), #28 rp.
+ * a 32-byte frame: [sp] t, [sp, #4] rows left, #8 crow, #12 zrow, #16
+ * pitch, #20 zpitch (bytes), #24 W1 (rp's fields in that order), #28 rp;
+ * each row starts with r0 = t and r4, r5 = crow, zrow (MR_RS_T1_NEXT_T),
+ * tests hi' + 1 = min(hi + 1, W1 + 1) against lo by one subtraction.
  * The pixel loop's registers as in span565_zs_t1: r1 z, r2 r, r3 G = g
  * 2^8, r4 ce, r5 ze, r6 the byte offset 2 k (2 (lo - hi' - 1) up to -2,
  * hi' = min(hi, W1)), r0 and r7 temporaries; b in ip, the steps gxz,
  * gxc[0], gxc[1] 2^8 and gxc[2] in r8-r11 for all the rows (constant),
- * W1 in lr. */
+ * W1 + 1 in lr. */
 void mr_rows_zs565_t1(tri_st *t, mr_rows_t1 *rp);
-typedef char mr_rows_t1_layout[(offsetof(mr_rows_t1, crow) == 0 &&
-                                offsetof(mr_rows_t1, zrow) == 4 &&
-                                offsetof(mr_rows_t1, n) == 8 &&
+typedef char mr_rows_t1_layout[(offsetof(mr_rows_t1, n) == 0 &&
+                                offsetof(mr_rows_t1, crow) == 4 &&
+                                offsetof(mr_rows_t1, zrow) == 8 &&
                                 offsetof(mr_rows_t1, pitch) == 12 &&
                                 offsetof(mr_rows_t1, zpitch) == 16 && offsetof(mr_rows_t1, W1) == 20 &&
                                 sizeof(mr_rows_t1) == 24)
                                    ? 1
                                    : -1];
-/* the rows functions' next row (frame as there): crow, zrow stepped, the
- * rows left counted down (add rd, sp keeps the flags), back to row while
- * some are left, else crow and zrow stored to rp */
-#define MR_RS_T1_NEXT(row)                                                     \
-    "add   r0, sp, #4\n\t"                                                     \
-    "ldm   r0!, {r1, r2, r3, r4, r5}\n\t" /* crow zrow n pitch zpitch */       \
-    "adds  r1, r1, r4\n\t"                                                     \
-    "adds  r2, r2, r5\n\t"                                                     \
+/* the rows functions' next row: from the frame words t, n, crow, zrow,
+ * pitch, zpitch at sp + b (b = base, base4 = b + 4; rp at sp + rpo) t
+ * into r0 (the rows start with r0 = t), crow and zrow stepped into r4 and
+ * r5 (the next row's, or rp's at the end), the rows left counted down
+ * (add rd, sp keeps the flags), back to row while some are left, else
+ * crow and zrow stored to rp */
+#define MR_RS_T1_NEXT_T(row, base, base4, rpo)                                 \
+    "add   r1, sp, #" base "\n\t"                                              \
+    "ldm   r1!, {r0, r3, r4, r5, r6, r7}\n\t" /* t n crow zrow pitch zpitch */ \
+    "adds  r4, r4, r6\n\t"                                                     \
+    "adds  r5, r5, r7\n\t"                                                     \
     "subs  r3, #1\n\t"                                                         \
-    "add   r0, sp, #4\n\t"                                                     \
-    "stm   r0!, {r1, r2, r3}\n\t"                                              \
+    "add   r1, sp, #" base4 "\n\t"                                             \
+    "stm   r1!, {r3, r4, r5}\n\t"                                              \
     "bne   " row "\n\t"                                                        \
-    "ldr   r0, [sp, #28]\n\t"                                                  \
-    "stm   r0!, {r1, r2}\n\t" /* rp->crow, rp->zrow */
+    "ldr   r0, [sp, #" rpo "]\n\t"                                             \
+    "adds  r0, #4\n\t"                                                         \
+    "stm   r0!, {r4, r5}\n\t" /* rp->crow, rp->zrow */
 __asm__(".syntax unified\n\t"
         ".thumb\n\t"
         ".pushsection .text.mr_rows_zs565_t1,\"ax\",%progbits\n\t"
@@ -2722,34 +2740,34 @@ __asm__(".syntax unified\n\t"
         "sub   sp, #32\n\t"
         "str   r0, [sp]\n\t"
         "str   r1, [sp, #28]\n\t"
-        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow n pitch zpitch W1 */
+        "adds  r0, #140\n\t"
+        "ldm   r0!, {r2, r3, r4, r5}\n\t" /* gxz gxc[0..2] */
+        "lsls  r4, r4, #8\n\t"
+        "mov   r8, r2\n\t"
+        "mov   r9, r3\n\t"
+        "mov   r10, r4\n\t"
+        "mov   r11, r5\n\t"
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* n crow zrow pitch zpitch W1 */
         "add   r1, sp, #4\n\t"
         "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
-        "mov   lr, r7\n\t"
-        "adds  r0, #140\n\t"
-        "ldm   r0!, {r1, r2, r3, r4}\n\t" /* gxz gxc[0..2] */
-        "lsls  r3, r3, #8\n\t"
-        "mov   r8, r1\n\t"
-        "mov   r9, r2\n\t"
-        "mov   r10, r3\n\t"
-        "mov   r11, r4\n"
-        ".Lrzs_row:\n\t"
-        "ldr   r0, [sp]\n\t"
+        "adds  r7, #1\n\t"
+        "mov   lr, r7\n\t" /* W1 + 1 */
+        "movs  r5, r4\n\t"
+        "movs  r4, r3\n\t" /* crow, zrow as MR_RS_T1_NEXT_T leaves them */
+        "ldr   r0, [sp]\n"
+        ".Lrzs_row:\n\t" /* r0 = t */
         "ldr   r1, [r0, #20]\n\t" /* lo = L[0].q */
         "ldr   r2, [r0, #60]\n\t" /* hi = H[0].q */
+        "adds  r2, #1\n\t"
         "cmp   r2, lr\n\t"
         "ble   3f\n\t"
         "mov   r2, lr\n"
-        "3:\n\t"
-        "cmp   r1, r2\n\t"
-        "bgt   .Lrzs_step\n\t"
-        "adds  r2, #1\n\t"
+        "3:\n\t" /* hi' + 1 */
+        "subs  r6, r1, r2\n\t" /* lo - hi' - 1 */
+        "bge   .Lrzs_step0\n\t"
+        "lsls  r6, r6, #1\n\t" /* 2 (lo - hi' - 1) < 0 */
         "lsls  r2, r2, #1\n\t" /* 2 (hi' + 1) */
-        "lsls  r1, r1, #1\n\t"
-        "subs  r6, r1, r2\n\t" /* 2 (lo - hi' - 1) < 0 */
-        "ldr   r4, [sp, #4]\n\t"
         "adds  r4, r4, r2\n\t" /* ce */
-        "ldr   r5, [sp, #8]\n\t"
         "adds  r5, r5, r2\n\t" /* ze */
         "adds  r0, #100\n\t"
         "ldm   r0!, {r1, r2, r3, r7}\n\t" /* zl cl[0..2]: z r g b */
@@ -2777,13 +2795,14 @@ __asm__(".syntax unified\n\t"
         "add   ip, r11\n\t"
         "adds  r6, r6, #2\n\t"
         "bne   4b\n"
-        ".Lrzs_step:\n\t"
-        "ldr   r0, [sp]\n\t"
-        MR_RS_T1_EDGES MR_RS_T1_ZC_ST
+        "ldr   r0, [sp]\n"
+        ".Lrzs_step0:\n\t"
+        MR_RS_T1_EDGES MR_RS_T1_ZC_ST7
         "subs  r0, #36\n\t"
         "stm   r0!, {r1, r2, r3, r4}\n\t"
-        "b     .Lrzs_next\n\t"
-        MR_RS_T1_CARRY MR_RS_T1_ZC_ST
+        MR_RS_T1_NEXT_T(".Lrzs_row", "0", "4", "28")
+        "b     .Lrzs_ret\n\t"
+        MR_RS_T1_CARRY MR_RS_T1_ZC_ST7
         "adds  r0, #4\n\t"
         "ldm   r0!, {r5, r6}\n\t"
         "adds  r1, r1, r5\n\t"
@@ -2792,9 +2811,9 @@ __asm__(".syntax unified\n\t"
         "adds  r3, r3, r5\n\t"
         "adds  r4, r4, r6\n\t"
         "subs  r0, #56\n\t"
-        "stm   r0!, {r1, r2, r3, r4}\n"
-        ".Lrzs_next:\n\t"
-        MR_RS_T1_NEXT(".Lrzs_row")
+        "stm   r0!, {r1, r2, r3, r4}\n\t"
+        MR_RS_T1_NEXT_T(".Lrzs_row", "0", "4", "28")
+        ".Lrzs_ret:\n\t"
         "add   sp, #32\n\t"
         "pop   {r4, r5, r6, r7}\n\t"
         "mov   r8, r4\n\t"
@@ -2810,7 +2829,8 @@ __asm__(".syntax unified\n\t"
         );
 /* The rows of a depth-tested flat affine RGB565 triangle (tri_rows_t,
  * mode 2) up to its next side switch, as mr_rows_zs565_t1 (the same rp
- * and frame): each span the stores of MR_ROW_DRAW's span_px (per pixel zz
+ * and frame, W1 + 1 in the frame's W1 slot): each span the stores of
+ * MR_ROW_DRAW's span_px (per pixel zz
  * = z >> 14 against ze[k], unsigned; if below, ze[k] = zz and ce[k] =
  * c565, the provoking colour's RGB565 value), t stepped by
  * mr_row_step_z_t1's code. AAPCS: r0 = t, r1 = rp, r2 = c565 (kept in
@@ -2831,30 +2851,29 @@ __asm__(".syntax unified\n\t"
         "str   r0, [sp]\n\t"
         "str   r1, [sp, #28]\n\t"
         "mov   lr, r2\n\t"
-        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow n pitch zpitch W1 */
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* n crow zrow pitch zpitch W1 */
+        "adds  r7, #1\n\t" /* W1 + 1 in the frame */
         "add   r1, sp, #4\n\t"
         "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
+        "movs  r5, r4\n\t"
+        "movs  r4, r3\n\t" /* crow, zrow as MR_RS_T1_NEXT_T leaves them */
         "movs  r1, #140\n\t"
         "ldr   r1, [r0, r1]\n\t" /* gxz */
         "mov   ip, r1\n"
-        ".Lrz_row:\n\t"
-        "ldr   r0, [sp]\n\t"
+        ".Lrz_row:\n\t" /* r0 = t */
         "ldr   r1, [r0, #20]\n\t" /* lo = L[0].q */
         "ldr   r2, [r0, #60]\n\t" /* hi = H[0].q */
-        "ldr   r3, [sp, #24]\n\t"
+        "ldr   r3, [sp, #24]\n\t" /* W1 + 1 */
+        "adds  r2, #1\n\t"
         "cmp   r2, r3\n\t"
         "ble   3f\n\t"
         "movs  r2, r3\n"
-        "3:\n\t"
-        "cmp   r1, r2\n\t"
-        "bgt   .Lrz_step\n\t"
-        "adds  r2, #1\n\t"
+        "3:\n\t" /* hi' + 1 */
+        "subs  r6, r1, r2\n\t" /* lo - hi' - 1 */
+        "bge   .Lrz_step0\n\t"
+        "lsls  r6, r6, #1\n\t" /* 2 (lo - hi' - 1) < 0 */
         "lsls  r2, r2, #1\n\t" /* 2 (hi' + 1) */
-        "lsls  r1, r1, #1\n\t"
-        "subs  r6, r1, r2\n\t" /* 2 (lo - hi' - 1) < 0 */
-        "ldr   r4, [sp, #4]\n\t"
         "adds  r4, r4, r2\n\t" /* ce */
-        "ldr   r5, [sp, #8]\n\t"
         "adds  r5, r5, r2\n\t" /* ze */
         "ldr   r1, [r0, #100]\n\t" /* z = zl */
         "mov   r3, lr\n"
@@ -2869,23 +2888,24 @@ __asm__(".syntax unified\n\t"
         "add   r1, ip\n\t"
         "adds  r6, r6, #2\n\t"
         "bne   4b\n"
-        ".Lrz_step:\n\t"
-        "ldr   r0, [sp]\n\t"
+        "ldr   r0, [sp]\n"
+        ".Lrz_step0:\n\t"
         MR_RS_T1_EDGES
         "ldr   r1, [r0, #72]\n\t" /* zl */
         "ldr   r2, [r0, #92]\n\t" /* stz */
         "adds  r1, r1, r2\n\t"
         "str   r1, [r0, #72]\n\t"
-        "b     .Lrz_next\n\t"
+        MR_RS_T1_NEXT_T(".Lrz_row", "0", "4", "28")
+        "b     .Lrz_ret\n\t"
         MR_RS_T1_CARRY
         "ldr   r1, [r0, #72]\n\t"
         "ldr   r2, [r0, #92]\n\t"
         "ldr   r3, [r0, #112]\n\t" /* gxz */
         "adds  r1, r1, r2\n\t"
         "adds  r1, r1, r3\n\t"
-        "str   r1, [r0, #72]\n"
-        ".Lrz_next:\n\t"
-        MR_RS_T1_NEXT(".Lrz_row")
+        "str   r1, [r0, #72]\n\t"
+        MR_RS_T1_NEXT_T(".Lrz_row", "0", "4", "28")
+        ".Lrz_ret:\n\t"
         "add   sp, #32\n\t"
         "pop   {r4, r5, r6, r7, pc}\n\t"
         ".size mr_rows_z565_t1, . - mr_rows_z565_t1\n\t"
@@ -2932,9 +2952,10 @@ __asm__(".syntax unified\n\t"
  * negated for v < 0: the quotient of seg_div.
  * AAPCS: r0 = t, r1 = rp; r4-r11 saved (pushed, r8-r11 through r4-r7),
  * a 100-byte frame (sp 8-byte aligned at the calls): [sp]
- * mr_persp_rgb_t1's fifth argument, #4 .. #28 as
- * mr_rows_zs565_t1's #4 .. #28 (crow zrow, rows left, pitch zpitch, W1,
- * rp: MR_RS_T1_NEXT), #32 t, #36 c[0..2], #48 e[0..2], #60 lo, #64 hi',
+ * mr_persp_rgb_t1's fifth argument, #4 .. #32 as mr_rows_zs565_t1's
+ * #0 .. #28 (t, rows left, crow zrow, pitch zpitch, W1, rp:
+ * MR_RS_T1_NEXT_T, which leaves r0 = t and r4, r5 = crow, zrow for the
+ * row and its one-segment path), #36 c[0..2], #48 e[0..2], #60 lo, #64 hi',
  * #68 x, #72 zs (the one-segment path: z), #76 n, #80 ce, #84 ze, #88
  * the byte offset (the one-segment path). gxz in r8 for all the rows;
  * the segment's steps dr, dg 2^8, db in r9-r11 (mr_persp_rgb_t1 uses
@@ -3015,7 +3036,7 @@ void mr_rows_zsq565_t1(tri_st *t, mr_rows_t1 *rp);
     "str   r3, [sp, #" off "]\n\t"
 /* mr_persp_rgb_t1 of r5 = q, r2 = cq0, r3 = cq1, [sp] = cq2 into [sp,
  * #off0 .. off2] (labels k): its code for q in [2^29, 2^30) (s = 1, the
- * most common) inlined, cq1 kept in r9; any other q by the call. r0-r7,
+ * most common) inlined, cq1 kept in r9; any other q by mr_persp_rgbn_t1. r0-r7,
  * r9, ip and lr clobbered */
 #define MR_RQ_T1_PERSP(k, off0, off1, off2)                                    \
     "lsrs  r7, r5, #29\n\t"                                                    \
@@ -3023,7 +3044,7 @@ void mr_rows_zsq565_t1(tri_st *t, mr_rows_t1 *rp);
     "beq   .Lrq_p1_" k "\n\t"                                                  \
     "movs  r1, r5\n\t"                                                         \
     "add   r0, sp, #" off0 "\n\t"                                              \
-    "bl    mr_persp_rgb_t1\n\t"                                                \
+    "bl    mr_persp_rgbn_t1\n\t"                                               \
     "b     .Lrq_pe_" k "\n"                                                    \
     ".Lrq_p1_" k ":\n\t"                                                       \
     "mov   r9, r3\n\t"                                                         \
@@ -3081,31 +3102,33 @@ __asm__(".syntax unified\n\t"
         "mov   r7, r11\n\t"
         "push  {r4, r5, r6, r7}\n\t"
         "sub   sp, #100\n\t" /* 36 + 100 bytes pushed: 8-byte aligned */
-        "str   r0, [sp, #32]\n\t"
-        "str   r1, [sp, #28]\n\t"
-        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* crow zrow n pitch zpitch W1 */
-        "add   r1, sp, #4\n\t"
+        "str   r0, [sp, #4]\n\t"
+        "str   r1, [sp, #32]\n\t"
+        "ldm   r1!, {r2, r3, r4, r5, r6, r7}\n\t" /* n crow zrow pitch zpitch W1 */
+        "add   r1, sp, #8\n\t"
         "stm   r1!, {r2, r3, r4, r5, r6, r7}\n\t"
+        "movs  r5, r4\n\t"
+        "movs  r4, r3\n\t" /* crow, zrow as MR_RS_T1_NEXT_T leaves them */
         "movs  r1, #140\n\t"
         "ldr   r1, [r0, r1]\n\t" /* gxz */
         "mov   r8, r1\n"
-        ".Lrq_row:\n\t"
-        "ldr   r0, [sp, #32]\n\t"
+        ".Lrq_row:\n\t" /* r0 = t */
         "ldr   r1, [r0, #20]\n\t" /* lo = L[0].q */
         "ldr   r2, [r0, #60]\n\t" /* hi = H[0].q */
-        "ldr   r3, [sp, #24]\n\t"
+        "ldr   r3, [sp, #28]\n\t" /* W1 */
         "cmp   r2, r3\n\t"
         "ble   1f\n\t"
         "movs  r2, r3\n"
         "1:\n\t"
-        "cmp   r1, r2\n\t"
-        "ble   .Lrq_span\n"
+        "subs  r3, r2, r1\n\t" /* n = hi' - lo */
+        "bge   .Lrq_span\n"
         ".Lrq_step:\n\t"
-        "ldr   r0, [sp, #32]\n\t"
+        "ldr   r0, [sp, #4]\n\t"
         MR_RS_T1_EDGES MR_RS_T1_ZCQ_ST
         "subs  r0, #40\n\t"
         "stm   r0!, {r1, r2, r3, r4, r5}\n\t"
-        "b     .Lrq_next\n\t"
+        MR_RS_T1_NEXT_T(".Lrq_row", "4", "8", "32")
+        "b     .Lrq_ret\n\t"
         MR_RS_T1_CARRY MR_RS_T1_ZCQ_ST
         "ldm   r0!, {r6, r7}\n\t" /* gxz, gxc[0] */
         "adds  r1, r1, r6\n\t"
@@ -3117,8 +3140,8 @@ __asm__(".syntax unified\n\t"
         "adds  r5, r5, r6\n\t"
         "subs  r0, #60\n\t"
         "stm   r0!, {r1, r2, r3, r4, r5}\n"
-        ".Lrq_next:\n\t"
-        MR_RS_T1_NEXT(".Lrq_row")
+        MR_RS_T1_NEXT_T(".Lrq_row", "4", "8", "32")
+        ".Lrq_ret:\n\t"
         "add   sp, #100\n\t"
         "pop   {r4, r5, r6, r7}\n\t"
         "mov   r8, r4\n\t"
@@ -3130,17 +3153,14 @@ __asm__(".syntax unified\n\t"
         "b     .Lrq_long\n"
         /* a span of one segment (n = hi' - lo < 16): the draw's ce, ze and
          * byte offset first (#80 .. #88, n at #76), u = n */
-        ".Lrq_span:\n\t"
-        "subs  r3, r2, r1\n\t" /* n */
+        ".Lrq_span:\n\t" /* r3 = n */
         "cmp   r3, #15\n\t"
         "bhi   .Lrq_long_t\n\t"
         "adds  r2, #1\n\t"
         "lsls  r2, r2, #1\n\t" /* 2 (hi' + 1) */
         "lsls  r6, r1, #1\n\t"
         "subs  r6, r6, r2\n\t" /* the byte offset, < 0 */
-        "ldr   r4, [sp, #4]\n\t"
-        "adds  r4, r4, r2\n\t" /* ce */
-        "ldr   r5, [sp, #8]\n\t"
+        "adds  r4, r4, r2\n\t" /* ce (r4, r5 crow, zrow: MR_RS_T1_NEXT_T) */
         "adds  r5, r5, r2\n\t" /* ze */
         "add   r7, sp, #76\n\t"
         "stm   r7!, {r3, r4, r5, r6}\n\t"
@@ -3154,7 +3174,7 @@ __asm__(".syntax unified\n\t"
         "bne   3f\n\t"
         "b     .Lrq_1draw\n" /* one pixel: no steps */
         "3:\n\t"
-        "ldr   r0, [sp, #32]\n\t"
+        "ldr   r0, [sp, #4]\n\t"
         "adds  r0, #144\n\t"
         "ldm   r0!, {r2, r3, r5, r7}\n\t" /* gxc[0..2] gxq */
         "muls  r2, r4, r2\n\t"
@@ -3210,7 +3230,7 @@ __asm__(".syntax unified\n\t"
         "4:\n\t"
         "ldr   r1, [sp, #60]\n\t"
         "subs  r6, r2, r1\n\t" /* u */
-        "ldr   r0, [sp, #32]\n\t"
+        "ldr   r0, [sp, #4]\n\t"
         "adds  r0, #144\n\t"
         "ldm   r0!, {r2, r3, r5, r7}\n\t" /* gxc[0..2] gxq */
         "muls  r2, r6, r2\n\t"
@@ -3243,9 +3263,9 @@ __asm__(".syntax unified\n\t"
         "lsls  r3, r3, #1\n\t" /* 2 (min(x + 15, hi') + 1) */
         "lsls  r1, r1, #1\n\t"
         "subs  r6, r1, r3\n\t" /* the byte offset, < 0 */
-        "ldr   r4, [sp, #4]\n\t"
+        "ldr   r4, [sp, #12]\n\t"
         "adds  r4, r4, r3\n\t" /* ce */
-        "ldr   r5, [sp, #8]\n\t"
+        "ldr   r5, [sp, #16]\n\t"
         "adds  r5, r5, r3\n\t" /* ze */
         "ldr   r1, [sp, #72]\n\t" /* z */
         "add   r0, sp, #36\n\t"
@@ -3296,8 +3316,9 @@ __asm__(".syntax unified\n\t"
 #undef MR_RS_T1_CARRY
 #undef MR_RS_T1_ZCQ_ST
 #undef MR_RS_T1_ZC_ST
+#undef MR_RS_T1_ZC_ST7
 #undef MR_RS_T1_FN
-#undef MR_RS_T1_NEXT
+#undef MR_RS_T1_NEXT_T
 #endif
 
 /* MR_ROW_LATE: the C row loop steps its edge walks and plane values
@@ -3821,7 +3842,7 @@ static inline __attribute__((always_inline)) void tri_rows_t(tri_st *t, const mr
     if (fmt == MR_FMT_RGB565 && ztest && (!persp || MR_ROWS_ZSQ_T1)) {
         /* one call per run of rows ys .. ye - 1 without a switch (ye: the
          * next switch row, or row1 + 1 when none is left in the visit) */
-        mr_rows_t1 rp = {crow, zrow, 0, pitch, zpitch * (uint32_t)sizeof(mr_z16_t), W1};
+        mr_rows_t1 rp = {0, crow, zrow, pitch, zpitch * (uint32_t)sizeof(mr_z16_t), W1};
         for (int ys = row0; ys <= row1;) {
             if (ys == nsw) {
                 tri_switch(t, ys);

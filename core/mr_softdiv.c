@@ -178,6 +178,17 @@ __asm__(".pushsection .text.mr_persp_rgb_t1,\"ax\",%progbits\n\t"
         "bne   .Lpt1_q2\n\t"
         MR_PT1_RCP_FAST(".Lpt1_k")
         MR_PT1_FAST3("1", "14", "13")
+        /* mr_persp_rgbn_t1 (mr_internal.h): the same for q outside
+         * [2^29, 2^30), without that test */
+        ".global mr_persp_rgbn_t1\n\t"
+        ".hidden mr_persp_rgbn_t1\n\t"
+        ".type mr_persp_rgbn_t1, %function\n\t"
+        ".thumb_func\n"
+        "mr_persp_rgbn_t1:\n\t"
+        "push  {r3, r4, r5, r6, r7, lr}\n\t"
+        "lsrs  r7, r1, #9\n\t"
+        "subs  r7, r1, r7\n\t"
+        "mov   ip, r7\n" /* T */
         /* q in [2^28, 2^29) (the next most common): dn = 4 q, s = 2 */
         ".Lpt1_q2:\n\t"
         "lsls  r4, r1, #2\n\t"
