@@ -748,6 +748,24 @@ static __attribute__((noinline)) void walk_band(mr_ctx *ctx, mr_rband *rb, mr_tc
  * meet it, its group is live), and the band visits triangles in bin
  * order, so a triangle's entry is the list's next one or none. Only
  * speed: the pixels are those of a fresh setup (mr_raster_tri_carry). */
+/* The live groups (ctx->grp_live, in bin order) with the groups whose
+ * first row is above row_hi added; returns their number (the groups
+ * become live in row order: grp_order). */
+static inline __attribute__((always_inline)) unsigned grp_admit(mr_ctx *ctx, int row_hi)
+{
+    uint8_t *live = ctx->grp_live;
+    unsigned nlive = ctx->grp_nlive;
+    while (ctx->grp_next < ctx->grp_count &&
+           ctx->grp[ctx->grp_order[ctx->grp_next]].row0 < row_hi) {
+        uint8_t k = ctx->grp_order[ctx->grp_next++];
+        unsigned j = nlive++;
+        for (; j > 0 && live[j - 1u] > k; j--) /* keep bin order */
+            live[j] = live[j - 1u];
+        live[j] = k;
+    }
+    return nlive;
+}
+
 typedef struct carry {
     uint8_t *top;  /* entry j < 16 at top - (j + 1) E */
     uint8_t *vb;   /* entry j >= 16 at vb + (j - 16) E */
@@ -883,15 +901,7 @@ static __attribute__((noinline)) void carry_band(mr_ctx *ctx, const mr_rband *rb
     const unsigned cthr = sh ? bhi : bhi + 1u;
     const uint16_t g = ctx->grp_size;
     uint8_t *live = ctx->grp_live;
-    unsigned nlive = ctx->grp_nlive;
-    while (ctx->grp_next < ctx->grp_count &&
-           ctx->grp[ctx->grp_order[ctx->grp_next]].row0 < rb.row_hi) {
-        uint8_t k = ctx->grp_order[ctx->grp_next++];
-        unsigned j = nlive++;
-        for (; j > 0 && live[j - 1u] > k; j--) /* keep bin order */
-            live[j] = live[j - 1u];
-        live[j] = k;
-    }
+    unsigned nlive = grp_admit(ctx, rb.row_hi);
     unsigned kept = 0;
     for (unsigned q = 0; q < nlive; q++) {
         uint16_t k = live[q];
@@ -992,15 +1002,7 @@ static void raster_rows(mr_ctx *ctx, const mr_rband *rb0)
      * row1 >= this band's row_lo, in bin order. */
     const uint16_t g = ctx->grp_size;
     uint8_t *live = ctx->grp_live;
-    unsigned nlive = ctx->grp_nlive;
-    while (ctx->grp_next < ctx->grp_count &&
-           ctx->grp[ctx->grp_order[ctx->grp_next]].row0 < rb.row_hi) {
-        uint8_t k = ctx->grp_order[ctx->grp_next++];
-        unsigned j = nlive++;
-        for (; j > 0 && live[j - 1u] > k; j--) /* keep bin order */
-            live[j] = live[j - 1u];
-        live[j] = k;
-    }
+    unsigned nlive = grp_admit(ctx, rb.row_hi);
     unsigned kept = 0;
     for (unsigned q = 0; q < nlive; q++) {
         uint16_t k = live[q];

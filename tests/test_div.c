@@ -17,6 +17,7 @@
 #include "mr_internal.h"
 #include "mr_div32.c"
 #include "mr_test.h"
+#include "mr_testref.h"
 
 #if MR_SOFT_DIV || !MR_HW_DIV32
 #error "test_div: MR_HW_DIV32 must be on and MR_SOFT_DIV off"
@@ -367,28 +368,10 @@ static void t_frac24(void)
 }
 
 /* ---------------- mr_rsqrt64's root ---------------------------------- */
-/* the reference: mr_fixed.c's bit-by-bit root */
-static uint64_t isqrt_ref(uint64_t n, uint64_t *rem)
-{
-    uint64_t res = 0, bit = (uint64_t)1 << 62;
-    while (bit > n)
-        bit >>= 2;
-    while (bit != 0) {
-        if (n >= res + bit) {
-            n -= res + bit;
-            res = (res >> 1) + bit;
-        } else {
-            res >>= 1;
-        }
-        bit >>= 2;
-    }
-    *rem = n;
-    return res;
-}
-
+/* the reference: mr_ref_isqrt64 (mr_testref.h), the bit-by-bit root */
 static int check_isqrt(uint64_t y)
 {
-    uint64_t r, rr, s = mr_isqrt64_norm(y, &r), sr = isqrt_ref(y, &rr);
+    uint64_t r, rr, s = mr_isqrt64_norm(y, &r), sr = mr_ref_isqrt64(y, &rr);
     if (s == sr && r == rr)
         return 0;
     fprintf(stderr, "mr_isqrt64_norm(%llu) = %llu rem %llu, not %llu rem %llu\n",

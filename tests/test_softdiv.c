@@ -18,6 +18,7 @@
 #include "mr_internal.h"
 #include "mr_softdiv.c"
 #include "mr_test.h"
+#include "mr_testref.h"
 
 static uint64_t rng_state = 0x2545F4914F6CDD1Dull;
 static uint64_t rnd64(void) { return mr_test_xorshift64s(&rng_state); }
@@ -352,27 +353,10 @@ static void t_clip_row1(void)
  * test_div.c's mr_isqrt64_norm test (ends of the range, remainders 0, 1,
  * 2 s - 1, 2 s around s^2, the squares of the high word's root) and
  * random y in [2^62, 2^64) */
-static uint64_t isqrt_ref(uint64_t n, uint64_t *rem)
-{
-    uint64_t res = 0, bit = (uint64_t)1 << 62;
-    while (bit > n)
-        bit >>= 2;
-    while (bit != 0) {
-        if (n >= res + bit) {
-            n -= res + bit;
-            res = (res >> 1) + bit;
-        } else {
-            res >>= 1;
-        }
-        bit >>= 2;
-    }
-    *rem = n;
-    return res;
-}
 
 static int check_isqrt(uint64_t y)
 {
-    uint64_t r, rr, s = mr_isqrt64_soft(y, &r), sr = isqrt_ref(y, &rr);
+    uint64_t r, rr, s = mr_isqrt64_soft(y, &r), sr = mr_ref_isqrt64(y, &rr);
     if (s == sr && r == rr)
         return 0;
     fprintf(stderr, "mr_isqrt64_soft(%llu) = %llu rem %llu, not %llu rem %llu\n",

@@ -12,34 +12,7 @@
 
 void sh_puts(const char *s);
 
-static uint32_t rs = 0x2545F491u;
-static uint32_t rnd(void)
-{
-    rs ^= rs << 13;
-    rs ^= rs >> 17;
-    rs ^= rs << 5;
-    return rs;
-}
-
-static char *put_u(char *p, uint32_t v)
-{
-    char t[12];
-    int n = 0;
-    do {
-        t[n++] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v);
-    while (n)
-        *p++ = t[--n];
-    return p;
-}
-
-static char *put_s(char *p, const char *s)
-{
-    while (*s)
-        *p++ = *s++;
-    return p;
-}
+#include "tt_check.h"
 
 int main(void)
 {

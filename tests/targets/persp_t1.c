@@ -17,14 +17,8 @@
 
 void sh_puts(const char *s);
 
-static uint32_t rs = 0x12345678u;
-static uint32_t rnd(void)
-{
-    rs ^= rs << 13;
-    rs ^= rs >> 17;
-    rs ^= rs << 5;
-    return rs;
-}
+#define TT_RND_SEED 0x12345678u
+#include "tt_check.h"
 
 static int32_t ref(int32_t cq, int32_t q)
 {
@@ -53,19 +47,6 @@ static uint32_t pick(uint32_t cls, int32_t q)
     default: m = rnd() % (uq < 0x7FFFFF00u ? uq + 256u : uq); break;
     }
     return sg ? 0u - m : m;
-}
-
-static char *put_u(char *p, uint32_t v)
-{
-    char t[12];
-    int n = 0;
-    do {
-        t[n++] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v);
-    while (n)
-        *p++ = t[--n];
-    return p;
 }
 
 static uint32_t fails, calls, cls;
@@ -113,20 +94,9 @@ int main(void)
     }
     char buf[64], *p = buf;
     p = put_u(p, calls);
-    *p++ = ' ';
-    *p++ = 'c';
-    *p++ = 'a';
-    *p++ = 'l';
-    *p++ = 'l';
-    *p++ = 's';
-    *p++ = ' ';
+    p = put_s(p, " calls ");
     p = put_u(p, fails);
-    *p++ = ' ';
-    *p++ = 'f';
-    *p++ = 'a';
-    *p++ = 'i';
-    *p++ = 'l';
-    *p++ = '\n';
+    p = put_s(p, " fail\n");
     *p = 0;
     sh_puts(buf);
     return fails != 0;

@@ -45,14 +45,7 @@ int mr_plane20_t1(uint32_t *v, const pgeo *g, int32_t db, int32_t dc);
 int mr_plane10_t1(uint32_t *v, const pgeo *g, int32_t db, int32_t dc);
 int mr_pflat_t1(const mr_bvert *a, const mr_bvert *b, const mr_bvert *c);
 
-static uint32_t rs = 0x2545F491u;
-static uint32_t rnd(void)
-{
-    rs ^= rs << 13;
-    rs ^= rs >> 17;
-    rs ^= rs << 5;
-    return rs;
-}
+#include "tt_check.h"
 
 /* a value below 2^bits, often a small or an edge one */
 static uint32_t rbits(unsigned bits)
@@ -245,26 +238,6 @@ static void flat(void)
     n_flat++;
     if ((mr_pflat_t1(&v[0], &v[1], &v[2]) != 0) != (flat_ref(&v[0], &v[1], &v[2]) != 0))
         fails++;
-}
-
-static char *put_u(char *p, uint32_t v)
-{
-    char t[12];
-    int n = 0;
-    do {
-        t[n++] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v);
-    while (n)
-        *p++ = t[--n];
-    return p;
-}
-
-static char *put_s(char *p, const char *s)
-{
-    while (*s)
-        *p++ = *s++;
-    return p;
 }
 
 int main(void)
