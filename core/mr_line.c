@@ -477,6 +477,14 @@ static int64_t first_leq(int64_t m0, int64_t r0, int64_t S, int64_t M, int64_t R
     return g < 0 ? 0 : floor_div64(g, -S) + 1;
 }
 
+/* GCC (-O3 on Armv6-M) reports z, cr, cg and cbl below as maybe used
+ * uninitialized: each is read only under the flag that made it (ztest,
+ * smooth), which it cannot see. Initializing them costs (zeroed up front:
+ * wire 1-row +0.6 %), so the warning is off for this function alone. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 void mr_line_draw(const mr_rband *rb, mr_ctx *ctx, const mr_bprim *p)
 {
     const uint8_t *r = (const uint8_t *)mr_bin_vert(ctx, (uint16_t)(p->v[0] & MR_BV_MASK));
@@ -541,9 +549,7 @@ void mr_line_draw(const mr_rband *rb, mr_ctx *ctx, const mr_bprim *p)
     uint32_t f = rb->flags;
     int ztest = (f & MR_RF_DEPTH_TEST) && !(f & MR_RF_2D) && rb->depth != NULL;
     int smooth = !(f & MR_RF_FLAT);
-    /* zeroed: GCC -O3 cannot see that each is read only under the flag
-     * that made it (-Wmaybe-uninitialized) */
-    ldda z = {0, 0, 0, 0}, cr = z, cg = z, cbl = z;
+    ldda z, cr, cg, cbl;
     if (ztest)
         ldda_init(&z, (int32_t)get16(r + MR_LR_ZA), (int32_t)get16(r + MR_LR_ZB), u, D);
     if (smooth) {
@@ -579,6 +585,9 @@ void mr_line_draw(const mr_rband *rb, mr_ctx *ctx, const mr_bprim *p)
         }
     }
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 void mr_line_point(const mr_rband *rb, const mr_bvert *v)
 {
