@@ -41,7 +41,11 @@ static inline void mr_set_error(mr_ctx *ctx, int err)
  * widening multiply. */
 #if (defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)) && !defined(__OPTIMIZE_SIZE__)
 #ifndef MR_SMUL64_T1
-#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && defined(__OPTIMIZE__)
+/* GCC only: clang's integrated assembler has no divided syntax, and its
+ * register allocation of these blocks is not what they were written and
+ * measured for (clang builds take the C) */
+#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && !defined(__clang__) && \
+    defined(__OPTIMIZE__)
 #define MR_SMUL64_T1 1
 #else
 #define MR_SMUL64_T1 0
@@ -234,10 +238,11 @@ static inline uint64_t mr_umul64_fit(uint64_t a, uint64_t b)
  * all eight low registers: a build that keeps the frame pointer
  * (-fno-omit-frame-pointer takes r7; GCC reports "inconsistent operand
  * constraints in an 'asm'") needs -DMR_ASM_T1=0 (make check-flags builds
- * that combination). */
+ * that combination). GCC only, as MR_SMUL64_T1: clang (which crashed or
+ * ran for minutes on mr_raster.c with them) takes the C code. */
 #ifndef MR_ASM_T1
-#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && defined(__OPTIMIZE__) && \
-    !defined(__OPTIMIZE_SIZE__)
+#if defined(__thumb__) && !defined(__thumb2__) && defined(__GNUC__) && !defined(__clang__) && \
+    defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
 #define MR_ASM_T1 1
 #else
 #define MR_ASM_T1 0

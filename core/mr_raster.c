@@ -250,9 +250,8 @@ static inline __attribute__((always_inline)) void fill_words(mr_word *d, uint32_
 #if MR_LANES64
 /* Stores w into d[0 .. words) and v into e[0 .. words) in one loop (a
  * band's colour and depth words of the RGB565 clear). */
-static inline __attribute__((always_inline)) void fill_words2(mr_word *d, mr_word *e,
-                                                              uint32_t words, mr_word w,
-                                                              mr_word v)
+static MR_MAYBE_UNUSED inline __attribute__((always_inline)) void fill_words2(
+    mr_word *d, mr_word *e, uint32_t words, mr_word w, mr_word v)
 {
     /* pairs of words (mr_word2): 16 pairs per step, then 8, then single
      * pairs, then a last word */
@@ -829,7 +828,7 @@ static const span_fn mr_spans[MR_FMT_COUNT][4] = {MR_S0, MR_S1, MR_S2, MR_S3, MR
 /* floor(a / b) with *rem = a - b floor(a / b) in [0, b), and a / b (C
  * truncation), for b > 0, through mr_sdiv64 (the C division, or an exact
  * 64/32 routine without a hardware divide) */
-static inline int64_t floor_divmod(int64_t a, int64_t b, int64_t *rem)
+static MR_MAYBE_UNUSED inline int64_t floor_divmod(int64_t a, int64_t b, int64_t *rem)
 {
     int64_t r, q = mr_sdiv64(a, b, &r);
     if (r < 0) { /* a < 0, inexact */
@@ -840,7 +839,7 @@ static inline int64_t floor_divmod(int64_t a, int64_t b, int64_t *rem)
     return q;
 }
 
-static inline int64_t div_pos(int64_t a, int64_t b)
+static MR_MAYBE_UNUSED inline int64_t div_pos(int64_t a, int64_t b)
 {
     int64_t r;
     return mr_sdiv64(a, b, &r);
@@ -1185,7 +1184,7 @@ __asm__(".syntax unified\n\t"
                     "negs  r3, r3\n\t", "negs  r1, r1\n\t")
         MR_ED_T1_FN("mr_edda_hi_t1", "subs  r6, r6, r4\n\tsubs  r7, r7, r5\n\t",
                     "subs  r3, #1\n\t", "")
-        ".syntax divided\n\t");
+        MR_T1_DIVIDED);
 
 /* the C edge when the assembly's 32-bit path does not apply */
 static __attribute__((noinline)) void edda_init_ol(edda *e, const mr_bvert *p, const mr_bvert *q,
@@ -1253,7 +1252,7 @@ typedef struct pgeo {
 /* The low 64 bits of a b: on targets with 32-bit products only one
  * 32x32->64 product and the cross terms' low words (no 64x64 library
  * call); elsewhere the plain product. */
-static inline uint64_t mul64_lo(uint64_t a, uint64_t b)
+static MR_MAYBE_UNUSED inline uint64_t mul64_lo(uint64_t a, uint64_t b)
 {
 #if MR_MUL32_ONLY
     uint32_t al = (uint32_t)a, ah = (uint32_t)(a >> 32), bl = (uint32_t)b,
@@ -1610,7 +1609,7 @@ __asm__(".syntax unified\n\t"
         MR_PL_T1_FN("mr_plane18_t1", "18", "14", MR_PL_T1_AXY)
         MR_PL_T1_FN("mr_plane20_t1", "20", "12", MR_PL_T1_AXY)
         MR_PL_T1_FN("mr_plane10_t1", "10", "22", MR_PL_T1_AXY12)
-        ".syntax divided\n\t");
+        MR_T1_DIVIDED);
 #define MR_PLANE_T1 1
 #else
 #define MR_PLANE_T1 0
@@ -1757,7 +1756,7 @@ grads:;
 #endif
 }
 
-static inline int32_t clamp_colour16(int64_t v)
+static MR_MAYBE_UNUSED inline int32_t clamp_colour16(int64_t v)
 {
     if ((uint64_t)v <= 0xFFFFFFu) /* in range: one unsigned compare */
         return (int32_t)v;
@@ -2130,7 +2129,7 @@ __asm__(".pushsection .text.mr_pflat_t1,\"ax\",%progbits\n\t"
         "pop   {r4, r5, r6, r7, pc}\n\t"
         ".size mr_pflat_t1, . - mr_pflat_t1\n\t"
         ".popsection\n\t"
-        ".syntax divided\n\t");
+        MR_T1_DIVIDED);
 #define MR_PFLAT_T1 1
 #else
 #define MR_PFLAT_T1 0
@@ -3912,7 +3911,7 @@ typedef struct row1b {
     int32_t W1;
 } row1b;
 
-static inline row1b row1_of(const mr_rband *rb, int y)
+static MR_MAYBE_UNUSED inline row1b row1_of(const mr_rband *rb, int y)
 {
     row1b b;
     uint32_t band_row = (uint32_t)(y - rb->y0);

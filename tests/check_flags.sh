@@ -4,7 +4,9 @@
 # user may pick, on every compiler the project targets, and in the
 # configurations the targets use: a board that builds core/*.c into its
 # own firmware with -Wall -Wextra -Werror gets no error. Each line of the
-# matrix: compiler, its flags, the optimization, the defines.
+# matrix: compiler, its flags, the optimization, the defines. clang (for
+# Armv6-M the C code: MR_ASM_T1 and MR_SMUL64_T1 are GCC only) is checked
+# when it is installed.
 # Usage: check_flags.sh 'CORE_WARN flags' [jobs]
 # Prints each failing combination with the command that reproduces it,
 # then "check_flags: N combinations, N failed"; exits 1 on a failure.
@@ -16,6 +18,9 @@ M3='arm-none-eabi-gcc -mcpu=cortex-m3 -mthumb'
 M4='arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16'
 RV='riscv64-unknown-elf-gcc -march=rv32imac -mabi=ilp32'
 HOST='gcc'
+CLANG='clang'
+CLANG_M0='clang --target=thumbv6m-none-eabi -mcpu=cortex-m0plus'
+CLANG_M3='clang --target=thumbv7m-none-eabi -mcpu=cortex-m3'
 EXT='-DMR_CFG_RAYCAST=1 -DMR_CFG_PHONG=1 -DMR_CFG_AA=1'
 K16='-DMR_CFG_STATE_SNAPSHOT=0 -DMR_VCACHE_SIZE=16 -DMR_GEOM_FAST=0'
 tmp=$(mktemp -d) || exit 2
@@ -54,6 +59,11 @@ HOST|-O3|$EXT
 HOST|-Os|
 HOST|-O2|-DMR_SOFT_DIV=1 -DMR_MUL32_ONLY=1
 HOST|-O2|-DMR_HW_DIV32=1
+CLANG|-O2|$EXT
+CLANG|-Os|
+CLANG_M0|-O2|
+CLANG_M0|-Os|
+CLANG_M3|-O2|
 MATRIX
 i=1
 while [ $i -le $n ]; do
