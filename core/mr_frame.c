@@ -727,6 +727,24 @@ static __attribute__((noinline)) void walk_band(mr_ctx *ctx, mr_rband *rb, mr_tc
     ctx->live_n = (uint16_t)w.kept;
 }
 
+/* The live groups (ctx->grp_live, in bin order) with the groups whose
+ * first row is above row_hi added; returns their number (the groups
+ * become live in row order: grp_order). */
+static inline __attribute__((always_inline)) unsigned grp_admit(mr_ctx *ctx, int row_hi)
+{
+    uint8_t *live = ctx->grp_live;
+    unsigned nlive = ctx->grp_nlive;
+    while (ctx->grp_next < ctx->grp_count &&
+           ctx->grp[ctx->grp_order[ctx->grp_next]].row0 < row_hi) {
+        uint8_t k = ctx->grp_order[ctx->grp_next++];
+        unsigned j = nlive++;
+        for (; j > 0 && live[j - 1u] > k; j--) /* keep bin order */
+            live[j] = live[j - 1u];
+        live[j] = k;
+    }
+    return nlive;
+}
+
 /* The carry cache: a pass without a setup cache (tcache_of found no room
  * for an entry) and with the per-primitive rows keeps the triangles that
  * continue below a band in bin bytes that no band reads any more. With
@@ -748,24 +766,6 @@ static __attribute__((noinline)) void walk_band(mr_ctx *ctx, mr_rband *rb, mr_tc
  * meet it, its group is live), and the band visits triangles in bin
  * order, so a triangle's entry is the list's next one or none. Only
  * speed: the pixels are those of a fresh setup (mr_raster_tri_carry). */
-/* The live groups (ctx->grp_live, in bin order) with the groups whose
- * first row is above row_hi added; returns their number (the groups
- * become live in row order: grp_order). */
-static inline __attribute__((always_inline)) unsigned grp_admit(mr_ctx *ctx, int row_hi)
-{
-    uint8_t *live = ctx->grp_live;
-    unsigned nlive = ctx->grp_nlive;
-    while (ctx->grp_next < ctx->grp_count &&
-           ctx->grp[ctx->grp_order[ctx->grp_next]].row0 < row_hi) {
-        uint8_t k = ctx->grp_order[ctx->grp_next++];
-        unsigned j = nlive++;
-        for (; j > 0 && live[j - 1u] > k; j--) /* keep bin order */
-            live[j] = live[j - 1u];
-        live[j] = k;
-    }
-    return nlive;
-}
-
 typedef struct carry {
     uint8_t *top;  /* entry j < 16 at top - (j + 1) E */
     uint8_t *vb;   /* entry j >= 16 at vb + (j - 16) E */
@@ -858,11 +858,7 @@ static __attribute__((noinline)) void carry_tri(carry *c, const mr_rband *rb, ui
             mr_raster_tri(rb, bv + (p->v[0] & MR_BV_MASK), bv + p->v[1], bv + p->v[2]);
             return;
         }
-        /* the lowest free entry (de Bruijn: no clz on every target) */
-        static const uint8_t db[32] = {0,  1,  28, 2,  29, 14, 24, 3,  30, 22, 20,
-                                       15, 25, 17, 4,  8,  31, 27, 13, 23, 21, 19,
-                                       16, 7,  26, 12, 18, 6,  11, 5,  10, 9};
-        j = db[((f & (0u - f)) * 0x077CB531u) >> 27];
+        j = 31u - mr_clz32(f & (0u - f)); /* the lowest free entry */
         e = (uint32_t *)carry_slot(c, j);
         if (!mr_raster_tri_into(rb, e, id, bv, p))
             return;

@@ -495,10 +495,9 @@ static MR_MAYBE_UNUSED __attribute__((noinline)) uint32_t mr_udiv64_q_by(const m
     return mr_udiv64_by(v, n, &r);
 }
 
-#if MR_HW_DIV32
 /* The number of leading zero bits of x != 0: CLZ where the target has
  * one (Armv7-M, Armv8-M Mainline, RISC-V Zbb, hosts), else five halving
- * steps (Armv8-M Baseline, RV32IM: no libgcc __clzsi2 call). */
+ * steps (Armv6-M, Armv8-M Baseline, RV32IM: no libgcc __clzsi2 call). */
 static inline unsigned mr_clz32(uint32_t x)
 {
 #if defined(__ARM_FEATURE_CLZ) || defined(__riscv_zbb) || !(defined(__arm__) || defined(__riscv))
@@ -514,6 +513,7 @@ static inline unsigned mr_clz32(uint32_t x)
 #endif
 }
 
+#if MR_HW_DIV32
 /* One digit of a long division in base b = 2^16 on the 32-bit divide
  * (Knuth 4.3.1 algorithm D, steps D3-D4, as Hacker's Delight divlu):
  * floor((r b + u) / vn) for a normalized divisor vn = vn1 b + vn0 >= 2^31
